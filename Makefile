@@ -1,0 +1,59 @@
+# kinsync: one entry point. Everything builds out of tree under $(BUILD).
+SHELL := /bin/bash
+.DEFAULT_GOAL := all
+BUILD ?= build
+PYTHON := /usr/bin/python3
+
+CC := gcc
+CXX := g++
+FW_WARN := -std=c11 -Wall -Wextra -Werror -Wdouble-promotion -Wconversion -Wshadow
+HOST_CXXFLAGS := -std=c++17 -Wall -Wextra -Werror -isystem /usr/include/eigen3
+INCLUDES := -Ifirmware/core -I$(BUILD)/gen
+# rel: optimized host build (demo, bench); san: ASan + UBSan host build (tests)
+VFLAGS_rel := -O2 -g
+VFLAGS_san := -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+VARIANTS := rel san
+
+DEPS_STAMP := $(BUILD)/.deps.stamp
+$(DEPS_STAMP): tools/deps/install.sh tools/deps/debian-packages.txt
+	tools/deps/install.sh
+	@mkdir -p $(@D) && touch $@
+
+define variant_rules
+$(BUILD)/$(1)/%.o: %.c | $(DEPS_STAMP)
+	@mkdir -p $$(@D)
+	$$(CC) $$(FW_WARN) $$(VFLAGS_$(1)) $$(INCLUDES) -MMD -MP -c $$< -o $$@
+$(BUILD)/$(1)/%.o: %.cpp | $(DEPS_STAMP)
+	@mkdir -p $$(@D)
+	$$(CXX) $$(HOST_CXXFLAGS) $$(VFLAGS_$(1)) $$(INCLUDES) -MMD -MP -c $$< -o $$@
+endef
+$(foreach v,$(VARIANTS),$(eval $(call variant_rules,$(v))))
+
+# objects of sources $(2) in variant $(1)
+objs = $(patsubst %.cpp,$(BUILD)/$(1)/%.o,$(patsubst %.c,$(BUILD)/$(1)/%.o,$(2)))
+
+include firmware/core/core.mk
+include tools/urdfgen/urdfgen.mk
+include firmware/robots/robots.mk
+include tests/tests.mk
+include tools/sim/sim.mk
+
+.PHONY: all deps test demo clean
+all: $(ALL_TARGETS)
+	@$(MAKE_SIZE_REPORT)
+
+# The paper's scenarios on the planner core, all four combinations, plus carry with lagging joints.
+demo: $(SIM) | $(DEPS_STAMP)
+	$(SIM) --out $(BUILD)/sim
+	$(SIM) --scenario carry --combination subbase+network --joints lag --out $(BUILD)/sim
+	$(PYTHON) tools/report/sim_report.py $(BUILD)/sim $(BUILD)/report
+	@echo "demo: open $(BUILD)/report/index.html (numbers: $(BUILD)/report/reproduction.json)"
+
+deps:
+	tools/deps/install.sh
+	@mkdir -p $(BUILD) && touch $(DEPS_STAMP)
+
+clean:
+	rm -rf $(BUILD)
+
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

@@ -1,0 +1,255 @@
+#include "ks_planner.h"
+
+#include <math.h>
+
+#include "ks_limits.h"
+#include "ks_math.h"
+
+/* Task rows of the 6D (vx vy vz wx wy wz) quantities: planar robots keep x, y and rotation about z. */
+static const uint8_t ROWS_PLANAR[3] = {0, 1, 5};
+static const uint8_t ROWS_SPATIAL[6] = {0, 1, 2, 3, 4, 5};
+
+static const uint8_t *task_rows(const ks_model *m) { return m->task_dim == 3 ? ROWS_PLANAR : ROWS_SPATIAL; }
+
+/* Weight of 6D row r: positions are divided by the characteristic length. */
+static float row_weight(const ks_planner *pl, int r) { return r < 3 ? 1.0f / pl->params.char_length : 1.0f; }
+
+/* d = a - b as position difference and rotation vector of Ra Rb^T (SI). */
+static void frame_diff(const ks_frame *a, const ks_frame *b, float *d)
+{
+    float r[9];
+    for (int i = 0; i < 3; i++) d[i] = a->p[i] - b->p[i];
+    ks_rot_mul_bt(a->r, b->r, r);
+    ks_rot_log(r, d + 3);
+}
+
+static void pose_to_frame(const ks_pose *p, ks_frame *f)
+{
+    for (int i = 0; i < 3; i++) f->p[i] = p->p[i];
+    ks_rot_exp(p->rv, f->r);
+}
+
+/* Weighted task-space vector (task_dim values) of a 6D SI quantity, scaled by k. */
+static void weigh(const ks_planner *pl, const float *d6, float k, float *out)
+{
+    const uint8_t *rows = task_rows(pl->model);
+    for (int r = 0; r < pl->model->task_dim; r++) out[r] = k * row_weight(pl, rows[r]) * d6[rows[r]];
+}
+
+static int check_model(const ks_model *m)
+{
+    if (m->n_joints < 1 || m->n_joints > KS_MAX_JOINTS || m->n_ees < 1 || m->n_ees > KS_MAX_EES) return 0;
+    if (m->task_dim != 3 && m->task_dim != 6) return 0;
+    for (int j = 0; j < m->n_joints; j++) {
+        const ks_joint *jt = &m->joints[j];
+        if (jt->parent >= j || jt->parent < -1 || jt->type > KS_JOINT_PRISMATIC) return 0;
+        if (fabsf(ks_norm(jt->axis, 3) - 1.0f) > 1e-4f || !(jt->lower < jt->upper) || !(jt->max_velocity > 0.0f))
+            return 0;
+    }
+    for (int i = 0; i < m->n_ees; i++)
+        if (m->ees[i].parent >= m->n_joints || m->ees[i].parent < -1) return 0;
+    return 1;
+}
+
+void ks_params_default(ks_params *params)
+{
+    params->method = KS_METHOD_SUBBASE;
+    params->network = true;
+    params->mu = 0.08f;
+    params->lambda = 0.01f;
+    params->dt = 0.05f;
+    params->char_length = 1.0f;
+    for (int s = 0; s < KS_MAX_SEGMENTS; s++) params->subbase_gain[s] = 1.0f / 6.0f;
+    params->net.eta = 0.03f;
+    params->net.c = 2.0f;
+    params->net.sigma = 1e-5f;
+    params->net.delta = 1e-5f;
+}
+
+ks_status ks_params_check(const ks_model *model, const ks_params *p)
+{
+    (void)model;
+    if (p->method != KS_METHOD_TRADITIONAL && p->method != KS_METHOD_SUBBASE) return KS_ERR_PARAMS;
+    if (!(p->mu > 0.0f && p->mu < 1.0f) || !(p->lambda > 0.0f) || !isfinite(p->lambda)) return KS_ERR_PARAMS;
+    if (!(p->dt > 0.0f) || !isfinite(p->dt) || !(p->char_length > 0.0f) || !isfinite(p->char_length))
+        return KS_ERR_PARAMS;
+    for (int s = 0; s < KS_MAX_SEGMENTS; s++)
+        if (!(p->subbase_gain[s] >= 0.0f) || !isfinite(p->subbase_gain[s])) return KS_ERR_PARAMS;
+    const ks_network_params *n = &p->net;
+    if (!(n->eta >= 0.0f && n->eta < 1.0f) || !(n->c > 0.0f) || !isfinite(n->c) || !(n->sigma > 0.0f) ||
+        !isfinite(n->sigma) || !(n->delta > 0.0f) || !isfinite(n->delta))
+        return KS_ERR_PARAMS;
+    return KS_OK;
+}
+
+ks_status ks_planner_init(ks_planner *pl, const ks_model *model, const ks_params *params, const float *theta)
+{
+    if (!check_model(model) || ks_segments_find(model, &pl->seg) != 0) return KS_ERR_MODEL;
+    ks_status st = ks_params_check(model, params);
+    if (st != KS_OK) return st;
+    if (!ks_all_finite(theta, model->n_joints)) return KS_ERR_FEEDBACK_NONFINITE;
+    pl->model = model;
+    pl->params = *params;
+    ks_planner_reset(pl, theta);
+    return KS_OK;
+}
+
+ks_status ks_planner_set_params(ks_planner *pl, const ks_params *params)
+{
+    ks_status st = ks_params_check(pl->model, params);
+    if (st == KS_OK) pl->params = *params;
+    return st;
+}
+
+void ks_planner_reset(ks_planner *pl, const float *theta)
+{
+    for (int j = 0; j < pl->model->n_joints; j++) {
+        pl->theta_cmd[j] = theta[j];
+        pl->theta_carry[j] = 0.0f;
+    }
+    pl->have_prev = false;
+}
+
+/* No motion: repeat the previous command and forget the previous EE poses. */
+static ks_status hold(ks_planner *pl, float *theta_cmd, ks_status why)
+{
+    for (int j = 0; j < pl->model->n_joints; j++) theta_cmd[j] = pl->theta_cmd[j];
+    pl->have_prev = false;
+    return why;
+}
+
+static int targets_finite(const ks_target *t, int n)
+{
+    for (int i = 0; i < n; i++)
+        if (!ks_all_finite(t[i].now.p, 3) || !ks_all_finite(t[i].now.rv, 3) || !ks_all_finite(t[i].next.p, 3) ||
+            !ks_all_finite(t[i].next.rv, 3))
+            return 0;
+    return 1;
+}
+
+/* Weighted Jacobian entry of EE i, task row r, joint j. */
+static float wjac(const ks_planner *pl, int i, int r, int j)
+{
+    int row = task_rows(pl->model)[r];
+    return row_weight(pl, row) * pl->jac[i][row][j];
+}
+
+/* Traditional method: one DLS over the stacked Jacobian of all EEs. */
+static int step_traditional(ks_planner *pl, float vbar[][6], float *dtheta)
+{
+    const ks_model *m = pl->model;
+    int b = m->task_dim;
+    for (int i = 0; i < m->n_ees; i++)
+        for (int r = 0; r < b; r++) {
+            for (int j = 0; j < m->n_joints; j++) pl->dls.a[i * b + r][j] = wjac(pl, i, r, j);
+            pl->dls.b[i * b + r] = vbar[i][r];
+        }
+    return ks_dls_solve(&pl->dls, m->n_ees * b, m->n_joints, pl->params.lambda, dtheta);
+}
+
+/* Sub-base method: one DLS per segment of the block-diagonal Jacobian (eqs 8-15, 30). */
+static int step_subbase(ks_planner *pl, float vhat[][6], float vbar[][6], float *dtheta)
+{
+    const ks_model *m = pl->model;
+    int b = m->task_dim;
+    for (int j = 0; j < m->n_joints; j++) dtheta[j] = 0.0f;
+    for (int s = 0; s < pl->seg.count; s++) {
+        const ks_segment *sg = &pl->seg.s[s];
+        if (sg->n_ees == 0) continue; /* joints that move no EE stay put */
+        float task_gain = pl->params.subbase_gain[s] / (float)sg->n_ees;
+        for (int r = 0; r < b; r++) {
+            for (int c = 0; c < sg->n_joints; c++) pl->dls.a[r][c] = 0.0f;
+            pl->dls.b[r] = 0.0f;
+            for (int i = 0; i < m->n_ees; i++) {
+                if (!(sg->ee_mask & (1u << i))) continue;
+                for (int c = 0; c < sg->n_joints; c++) pl->dls.a[r][c] += wjac(pl, i, r, sg->joints[c]);
+                pl->dls.b[r] += (sg->n_ees > 1) ? task_gain * vhat[i][r] : vbar[i][r];
+            }
+        }
+        float x[KS_MAX_JOINTS];
+        if (ks_dls_solve(&pl->dls, b, sg->n_joints, pl->params.lambda, x) != 0) return -1;
+        for (int c = 0; c < sg->n_joints; c++) dtheta[sg->joints[c]] = x[c];
+    }
+    return 0;
+}
+
+ks_status ks_planner_step(ks_planner *pl, const float *theta, const ks_target *targets, float *theta_cmd)
+{
+    const ks_model *m = pl->model;
+    const ks_params *pr = &pl->params;
+    ks_report *rep = &pl->report;
+    int n = m->n_joints, ne = m->n_ees, b = m->task_dim;
+    if (!ks_all_finite(theta, n)) return hold(pl, theta_cmd, KS_ERR_FEEDBACK_NONFINITE);
+    if (!targets_finite(targets, ne)) return hold(pl, theta_cmd, KS_ERR_TARGET_NONFINITE);
+
+    ks_fk(m, theta, &pl->kin);
+    float e[KS_MAX_EES][6], dt_task[KS_MAX_EES][6], w[KS_MAX_EES];
+    for (int i = 0; i < ne; i++) {
+        const ks_frame *s = &pl->kin.ee[i];
+        ks_frame t_now, t_next;
+        float d[6], v[6], tdot[6];
+        pose_to_frame(&targets[i].now, &t_now);
+        pose_to_frame(&targets[i].next, &t_next);
+        frame_diff(&t_now, s, d);
+        weigh(pl, d, 1.0f, e[i]);
+        rep->err_norm[i] = ks_norm(e[i], b);
+        frame_diff(&t_next, &t_now, d);
+        weigh(pl, d, 1.0f, dt_task[i]);
+        weigh(pl, d, 1.0f / pr->dt, tdot);
+        if (pl->have_prev) {
+            frame_diff(s, &pl->ee_prev[i], rep->ee_vel[i]);
+            for (int k = 0; k < 6; k++) rep->ee_vel[i][k] /= pr->dt;
+        } else {
+            for (int k = 0; k < 6; k++) rep->ee_vel[i][k] = 0.0f;
+        }
+        weigh(pl, rep->ee_vel[i], 1.0f, v);
+        for (int k = 0; k < b; k++) v[k] -= tdot[k];
+        w[i] = pl->have_prev ? ks_norm(v, b) : 0.0f;
+        rep->vel_err[i] = w[i];
+        for (int k = 0; k < 3; k++) rep->ee[i].p[k] = s->p[k];
+        ks_rot_log(s->r, rep->ee[i].rv);
+    }
+
+    if (pr->network && pl->have_prev) {
+        ks_network_gains(&pr->net, ne, w, rep->gain, rep->winner);
+    } else {
+        for (int i = 0; i < ne; i++) {
+            rep->gain[i] = 1.0f;
+            rep->winner[i] = false;
+        }
+    }
+    float vhat[KS_MAX_EES][6], vbar[KS_MAX_EES][6];
+    for (int i = 0; i < ne; i++) {
+        for (int k = 0; k < b; k++) {
+            vhat[i][k] = pr->mu * rep->gain[i] * e[i][k]; /* eq 28 */
+            vbar[i][k] = vhat[i][k] + dt_task[i][k];      /* eq 29 */
+        }
+        ks_jacobian(m, &pl->kin, i, pl->jac[i]);
+    }
+
+    float dtheta[KS_MAX_JOINTS];
+    int rc = (pr->method == KS_METHOD_TRADITIONAL) ? step_traditional(pl, vbar, dtheta)
+                                                   : step_subbase(pl, vhat, vbar, dtheta);
+    if (rc != 0 || !ks_all_finite(dtheta, n)) return hold(pl, theta_cmd, KS_ERR_SOLVE);
+
+    int clamped;
+    rep->vel_scale = ks_limit_step(m, pr->dt, pl->theta_cmd, dtheta, pl->theta_carry, theta_cmd, &clamped);
+    rep->clamped = (uint16_t)clamped;
+    for (int j = 0; j < n; j++) pl->theta_cmd[j] = theta_cmd[j];
+    for (int i = 0; i < ne; i++) pl->ee_prev[i] = pl->kin.ee[i];
+    pl->have_prev = true;
+    return KS_OK;
+}
+
+const char *ks_status_str(ks_status s)
+{
+    switch (s) {
+    case KS_OK: return "ok";
+    case KS_ERR_PARAMS: return "invalid parameters";
+    case KS_ERR_MODEL: return "invalid robot model";
+    case KS_ERR_FEEDBACK_NONFINITE: return "non-finite joint feedback";
+    case KS_ERR_TARGET_NONFINITE: return "non-finite target pose";
+    case KS_ERR_SOLVE: return "step solve failed (non-finite step)";
+    }
+    return "unknown status";
+}

@@ -1,0 +1,6 @@
+<!-- two joints named j1 -->
+<robot name="r">
+  <link name="base"/> <link name="a"/> <link name="b"/>
+  <joint name="j1" type="fixed"> <parent link="base"/> <child link="a"/> </joint>
+  <joint name="j1" type="fixed"> <parent link="a"/> <child link="b"/> </joint>
+</robot>

@@ -1,0 +1,5 @@
+<!-- floating joints are not supported -->
+<robot name="r">
+  <link name="world"/> <link name="body"/>
+  <joint name="free" type="floating"> <parent link="world"/> <child link="body"/> </joint>
+</robot>

@@ -1,0 +1,7 @@
+<!-- a word where a number belongs -->
+<robot name="r">
+  <link name="base"/> <link name="a"/>
+  <joint name="j1" type="revolute"> <parent link="base"/> <child link="a"/>
+    <origin xyz="0.5 zero 0"/> <axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" velocity="1" effort="1"/> </joint>
+</robot>

@@ -1,0 +1,6 @@
+<!-- joint j1 names a parent link that does not exist -->
+<robot name="r">
+  <link name="base"/> <link name="a"/>
+  <joint name="j1" type="revolute"> <parent link="nowhere"/> <child link="a"/> <axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" velocity="1" effort="1"/> </joint>
+</robot>

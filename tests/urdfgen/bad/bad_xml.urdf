@@ -1,0 +1,4 @@
+<!-- malformed XML: <link> is closed by </robot> -->
+<robot name="r">
+  <link name="base">
+</robot>

@@ -1,0 +1,151 @@
+#!/usr/bin/env bash
+# tools/urdfgen: error messages on bad URDF, and generated C on good URDF (compiles with the
+# firmware warnings, right tree, task_dim, EE poses, agreement with the paper's kinematics).
+# Usage: tests/urdfgen/test_urdfgen.sh [URDFGEN]   (default: ${BUILD:-build}/rel/tools/urdfgen/urdfgen)
+set -u
+cd "$(dirname "$0")/../.." || exit 1
+URDFGEN=${1:-${BUILD:-build}/rel/tools/urdfgen/urdfgen}
+[ -x "$URDFGEN" ] || { echo "test_urdfgen: $URDFGEN not built (run: make $URDFGEN)"; exit 1; }
+FW_CFLAGS=(-std=c11 -Wall -Wextra -Werror -Wdouble-promotion -Wconversion -Wshadow -Ifirmware/core -Ifirmware/robots)
+T=tests/urdfgen
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+pass=0; fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+
+# expect_error FILE 'WORD'... [-- URDFGEN-OPTIONS...]: exit 1, one stderr line starting with
+# "urdfgen: FILE: " that contains every WORD, no stdout and no output file.
+expect_error() {
+  local file=$1; shift
+  local words=() opts=()
+  while [ $# -gt 0 ] && [ "$1" != -- ]; do words+=("$1"); shift; done
+  [ $# -gt 0 ] && { shift; opts=("$@"); }
+  local out=$tmp/out.c; rm -f "$out"
+  "$URDFGEN" "${opts[@]}" "$file" "$out" >"$tmp/stdout" 2>"$tmp/stderr"
+  local rc=$? msg; msg=$(cat "$tmp/stderr")
+  if [ $rc -ne 1 ]; then bad "$file: exit $rc, expected 1: $msg"; return; fi
+  if [ "$(wc -l <"$tmp/stderr")" -ne 1 ] || [ -s "$tmp/stdout" ]; then bad "$file: expected one stderr line, got: $msg $(cat "$tmp/stdout")"; return; fi
+  if [[ $msg != "urdfgen: $file: "* ]]; then bad "$file: message does not start with 'urdfgen: $file: ': $msg"; return; fi
+  for w in "${words[@]}"; do
+    grep -qiF -- "$w" "$tmp/stderr" || { bad "$file: message lacks '$w': $msg"; return; }
+  done
+  if [ -e "$out" ] || [ -e "$out.tmp" ]; then bad "$file: output file left behind"; return; fi
+  ok
+}
+
+# --- one fixture per kind of bad input -----------------------------------------------------
+B=$T/bad
+expect_error $B/bad_xml.urdf "XML line 4" "malformed XML" "fix the XML syntax"
+expect_error $B/bad_robot_name.urdf "robot '3-arm'" "C identifier"
+expect_error $B/bad_parent_link.urdf "joint 'j1'" "parent link 'nowhere'" "does not exist"
+expect_error $B/bad_child_link.urdf "joint 'j1'" "child link 'ghost'" "does not exist"
+expect_error $B/bad_two_parents.urdf "joint 'j2'" "child link 'c'" "already has parent joint 'j1'"
+expect_error $B/bad_two_roots.urdf "link 'stray'" "second root link" "'base'"
+expect_error $B/bad_loop.urdf "joint '" "'ja'" "'jb'" "loop" "root link 'base'"
+expect_error $B/bad_loop_no_root.urdf "robot 'r'" "no root link" "loop"
+expect_error $B/bad_no_limit.urdf "joint 'j1'" "revolute joint has no <limit>"
+expect_error $B/bad_velocity_zero.urdf "joint 'j1'" "velocity" "must be > 0" "m/s"
+expect_error $B/bad_velocity_negative.urdf "joint 'j1'" 'velocity="-2"' "must be > 0" "rad/s"
+expect_error $B/bad_lower_upper.urdf "joint 'j1'" "lower 1 is not below upper -1"
+expect_error $B/bad_continuous.urdf "joint 'wheel'" "continuous" "not supported" 'type="revolute"'
+expect_error $B/bad_floating.urdf "joint 'free'" "floating" "not supported" "fixed base"
+expect_error $B/bad_planar.urdf "joint 'slide2d'" "planar" "not supported" "prismatic"
+expect_error $B/bad_unknown_type.urdf "joint 'j1'" "unknown type 'hinge'" "revolute, prismatic or fixed"
+expect_error $B/bad_zero_axis.urdf "joint 'j1'" "<axis> is the zero vector"
+expect_error $B/bad_nan_origin.urdf "joint 'j1'" "<origin xyz=" "'nan'" "not a finite number"
+expect_error $B/bad_inf_axis.urdf "joint 'j1'" "<axis xyz=" "'inf'" "not a finite number"
+expect_error $B/bad_nan_limit.urdf "joint 'j1'" "<limit velocity=" "'NaN'" "not a finite number"
+expect_error $B/bad_not_a_number.urdf "joint 'j1'" "<origin xyz=" "'zero' is not a number"
+expect_error $B/bad_vector_count.urdf "joint 'j1'" "urdfdom:" "3 expected"
+expect_error $B/bad_duplicate_joint.urdf "joint 'j1'" "used twice"
+expect_error $B/no_such_file.urdf "cannot read file" "No such file"
+expect_error $T/good/good_mixed.urdf "--ee link 'nope'" "no such link" -- --ee tool,nope
+expect_error $T/good/good_mixed.urdf "--ee link 'tool'" "listed twice" -- --ee tool,tool
+expect_error firmware/robots/three_arm_15.urdf "robot 'three_arm_15'" "expects the name 'other'" -- --expect-name other
+
+# Too many movable joints / EEs: generated from the maxima in firmware/core/ks_model.h.
+max_joints=$(sed -n 's/^#define KS_MAX_JOINTS \([0-9]*\).*/\1/p' firmware/core/ks_model.h)
+max_ees=$(sed -n 's/^#define KS_MAX_EES \([0-9]*\).*/\1/p' firmware/core/ks_model.h)
+lim='<limit lower="-1" upper="1" velocity="1" effort="1"/>'
+{ echo '<robot name="chain"><link name="l0"/>'
+  for i in $(seq 1 $((max_joints + 1))); do
+    echo "<link name=\"l$i\"/><joint name=\"j$i\" type=\"revolute\"><parent link=\"l$((i - 1))\"/><child link=\"l$i\"/><axis xyz=\"0 0 1\"/>$lim</joint>"
+  done; echo '</robot>'; } >"$tmp/too_many_joints.urdf"
+expect_error "$tmp/too_many_joints.urdf" "joint 'j$((max_joints + 1))'" "exceeds KS_MAX_JOINTS = $max_joints"
+{ echo '<robot name="star"><link name="hub"/>'
+  for i in $(seq 1 $((max_ees + 1))); do
+    echo "<link name=\"e$i\"/><joint name=\"j$i\" type=\"revolute\"><parent link=\"hub\"/><child link=\"e$i\"/><axis xyz=\"0 0 1\"/>$lim</joint>"
+  done; echo '</robot>'; } >"$tmp/too_many_ees.urdf"
+expect_error "$tmp/too_many_ees.urdf" "link 'e$((max_ees + 1))'" "exceeds KS_MAX_EES = $max_ees" "--ee"
+# exactly at the maxima is fine
+head -n $((max_joints + 1)) "$tmp/too_many_joints.urdf" >"$tmp/max.urdf"; echo '</robot>' >>"$tmp/max.urdf"
+if "$URDFGEN" "$tmp/max.urdf" "$tmp/max.c" >/dev/null; then ok; else bad "$max_joints joints rejected"; fi
+
+# --- good input ------------------------------------------------------------------------------
+# expect_good URDF 'STDOUT' [OPTIONS...]: exit 0, the summary line, and C that compiles cleanly.
+expect_good() {
+  local urdf=$1 line=$2; shift 2
+  local name; name=$(basename "$urdf" .urdf)
+  local got; got=$("$URDFGEN" "$@" "$urdf" "$tmp/$name.c" 2>&1)
+  local rc=$?
+  if [ $rc -ne 0 ]; then bad "$urdf: exit $rc: $got"; return; fi
+  [ "$got" = "$line" ] || { bad "$urdf: printed '$got', expected '$line'"; return; }
+  gcc "${FW_CFLAGS[@]}" -c "$tmp/$name.c" -o "$tmp/$name.o" 2>"$tmp/cc.log" || { bad "$urdf: generated C does not compile: $(cat "$tmp/cc.log")"; return; }
+  ok
+}
+expect_good firmware/robots/three_arm_15.urdf "three_arm_15: 15 joints, 3 EEs, planar (task_dim 3)"
+expect_good firmware/robots/dual_arm_13.urdf "dual_arm_13: 13 joints, 2 EEs, spatial (task_dim 6)"
+expect_good $T/good/good_mixed.urdf "good_mixed: 2 joints, 2 EEs, spatial (task_dim 6)"
+expect_good $T/good/good_planar.urdf "good_planar: 2 joints, 1 EEs, planar (task_dim 3)"
+
+robots=(dual_arm_13 good_mixed good_planar three_arm_15)
+if "$URDFGEN" --registry "$tmp/ks_robots.c" "${robots[@]}" && gcc "${FW_CFLAGS[@]}" -c "$tmp/ks_robots.c" -o "$tmp/ks_robots.o"; then ok; else bad "registry"; fi
+expect_registry_error() {
+  "$URDFGEN" --registry "$tmp/reg.c" "$@" 2>"$tmp/stderr"; local rc=$?
+  if [ $rc -eq 1 ] && grep -qF "$1" "$tmp/stderr" && [ ! -e "$tmp/reg.c" ]; then ok; else bad "registry $*: exit $rc $(cat "$tmp/stderr")"; fi
+}
+expect_registry_error "bad-name" three_arm_15
+expect_registry_error "three_arm_15" three_arm_15 three_arm_15
+
+if ! g++ -std=c++17 -Wall -Wextra -Werror -isystem /usr/include/eigen3 -Ifirmware/core -Ifirmware/robots \
+     $T/model_check.cpp "$tmp"/{dual_arm_13,good_mixed,good_planar,three_arm_15,ks_robots}.o -o "$tmp/model_check" 2>"$tmp/cc.log"; then
+  bad "model_check does not build: $(cat "$tmp/cc.log")"
+  echo "$pass passed, $fail failed"; exit 1
+fi
+
+# expect_model NAME 'LINE'... [-- Q...]: every LINE appears in model_check's output.
+expect_model() {
+  local name=$1; shift
+  local lines=() q=()
+  while [ $# -gt 0 ] && [ "$1" != -- ]; do lines+=("$1"); shift; done
+  [ $# -gt 0 ] && { shift; q=("$@"); }
+  "$tmp/model_check" "$name" "${q[@]}" >"$tmp/model.txt" || { bad "model_check $name failed: $(cat "$tmp/model.txt")"; return; }
+  for l in "${lines[@]}"; do
+    grep -qxF -- "$l" "$tmp/model.txt" || { bad "$name ${q[*]}: no line '$l' in: $(cat "$tmp/model.txt")"; return; }
+  done
+  ok
+}
+expect_model three_arm_15 "task_dim 3" "n_ees 3" "parents -1 0 1 2 3 4 5 2 7 8 9 2 11 12 13" \
+  "joint_names j1 j2 j3 j4 j5 j6 j7 j8 j9 j10 j11 j12 j13 j14 j15" \
+  "ee ee1 parent 6 p 6.460000 0.000000 0.000000 rotvec 0.000000 0.000000 0.000000" \
+  "ee ee2 parent 10 p 6.460000 0.000000 0.000000 rotvec 0.000000 0.000000 0.000000" \
+  "ee ee3 parent 14 p 6.460000 0.000000 0.000000 rotvec 0.000000 0.000000 0.000000"
+expect_model dual_arm_13 "task_dim 6" "n_ees 2" "parents -1 0 1 2 3 4 5 0 7 8 9 10 11" \
+  "joint_names j1 j2 j3 j4 j5 j6 j7 j8 j9 j10 j11 j12 j13" \
+  "ee ee1 parent 6 p 0.514000 0.000000 0.000000 rotvec 1.570796 0.000000 0.000000" \
+  "ee ee2 parent 12 p 0.514000 0.000000 0.000000 rotvec -1.570796 0.000000 0.000000"
+expect_model good_mixed "task_dim 6" "parents -1 0" "axis j_slide 1.000000 0.000000 0.000000" \
+  "ee tool parent 1 p 0.000000 0.400000 0.700000 rotvec 0.000000 0.000000 1.570796" \
+  "ee camera parent 0 p -0.050000 0.100000 0.500000 rotvec 0.000000 0.000000 1.570796"
+expect_model good_mixed "ee tool parent 1 p 0.000000 0.600000 0.700000 rotvec 0.000000 0.000000 1.570796" -- 0.2 0
+expect_model good_planar "task_dim 3" "parents -1 0" "axis j1 0.000000 0.000000 -1.000000" \
+  "axis j2 0.707107 0.707107 0.000000" "ee tip parent 1 p 1.438791 2.239713 0.000000 rotvec 0.000000 0.000000 0.000000"
+if "$tmp/model_check" --paper >"$tmp/paper.txt" && grep -qx "paper ok" "$tmp/paper.txt"; then ok; else bad "paper kinematics: $(cat "$tmp/paper.txt")"; fi
+
+# --ee picks end-effectors explicitly, in the order given (a non-leaf link is allowed).
+if "$URDFGEN" --ee l7,ee2 firmware/robots/three_arm_15.urdf "$tmp/three_arm_15.c" >/dev/null &&
+   grep -qF '.ee_names = { "l7", "ee2", },' "$tmp/three_arm_15.c" && grep -qF '.n_ees = 2,' "$tmp/three_arm_15.c"; then ok
+else bad "--ee l7,ee2"; fi
+
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]

@@ -1,0 +1,136 @@
+// kinsync-sim: runs the paper's scenarios on the planner core and writes logs and results.
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "sim.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+void usage(std::FILE *f)
+{
+    std::fprintf(f,
+                 "usage: kinsync-sim [--scenario NAME|all] [--combination NAME|all] [--joints ideal|lag]\n"
+                 "                   [--tau SECONDS] [--out DIR]\n"
+                 "Runs the paper's scenarios (three_arm_reach, carry, pliers, rudder) with the planner\n"
+                 "combinations (traditional, subbase, traditional+network, subbase+network) and writes\n"
+                 "DIR/<scenario>/<combination>/log.csv per run and DIR/results.json (default DIR: build/sim).\n");
+}
+
+json metrics_json(const ks::RunMetrics &r)
+{
+    json ptt = json::array();
+    for (const auto &v : r.periods_to_tol) ptt.push_back(v ? json(*v) : json(nullptr));
+    return {{"periods", r.periods},
+            {"reach_periods", r.reach_periods},
+            {"reach_converged", r.reach_converged},
+            {"rejected_periods", r.rejected},
+            {"min_vel_scale", r.min_vel_scale},
+            {"clamped_periods", r.clamped_periods},
+            {"periods_to_1e-3", ptt},
+            {"max_pos_err_m", r.max_pos_err},
+            {"max_rot_err_rad", r.max_rot_err},
+            {"max_velocity_error_gap", r.max_velocity_error_gap}};
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    std::string scenario = "all", combination = "all", out = "build/sim";
+    ks::JointModel jm;
+    for (int a = 1; a < argc; a++) {
+        std::string opt = argv[a];
+        auto value = [&]() -> std::string {
+            if (a + 1 >= argc) {
+                std::fprintf(stderr, "kinsync-sim: %s needs a value\n", opt.c_str());
+                std::exit(2);
+            }
+            return argv[++a];
+        };
+        if (opt == "--scenario") scenario = value();
+        else if (opt == "--combination") combination = value();
+        else if (opt == "--out") out = value();
+        else if (opt == "--tau") jm.tau = std::atof(value().c_str());
+        else if (opt == "--joints") {
+            std::string v = value();
+            if (v != "ideal" && v != "lag") {
+                std::fprintf(stderr, "kinsync-sim: --joints takes ideal or lag, not '%s'\n", v.c_str());
+                return 2;
+            }
+            jm.kind = v == "lag" ? ks::JointModel::Lag : ks::JointModel::Ideal;
+        } else if (opt == "--help" || opt == "-h") {
+            usage(stdout);
+            return 0;
+        } else {
+            std::fprintf(stderr, "kinsync-sim: unknown option '%s'\n", opt.c_str());
+            usage(stderr);
+            return 2;
+        }
+    }
+    if (!(jm.tau > 0.0)) {
+        std::fprintf(stderr, "kinsync-sim: --tau must be a positive number of seconds\n");
+        return 2;
+    }
+
+    std::vector<std::pair<ks::Scenario, ks::Combination>> todo;
+    for (const auto &sc : ks::paper_scenarios())
+        for (const auto &c : ks::combinations())
+            if ((scenario == "all" || scenario == sc.name) && (combination == "all" || combination == c.name))
+                todo.emplace_back(sc, c);
+    if (todo.empty()) {
+        std::fprintf(stderr, "kinsync-sim: no scenario '%s' with combination '%s' (see --help)\n", scenario.c_str(),
+                     combination.c_str());
+        return 2;
+    }
+
+    json runs = json::array();
+    std::string joints = jm.kind == ks::JointModel::Lag ? "lag" : "ideal";
+    for (size_t n = 0; n < todo.size(); n++) {
+        const auto &[sc, c] = todo[n];
+        fs::path dir = fs::path(out) / sc.name / (joints == "ideal" ? c.name : c.name + "-lag");
+        fs::create_directories(dir);
+        std::FILE *csv = std::fopen((dir / "log.csv").c_str(), "w");
+        if (!csv) {
+            std::fprintf(stderr, "kinsync-sim: cannot write %s: %s\n", (dir / "log.csv").c_str(), std::strerror(errno));
+            return 1;
+        }
+        auto t0 = std::chrono::steady_clock::now();
+        ks::RunMetrics r;
+        try {
+            r = ks::run(sc, c, jm, csv);
+        } catch (const std::exception &e) {
+            std::fprintf(stderr, "kinsync-sim: %s\n", e.what());
+            std::fclose(csv);
+            return 1;
+        }
+        std::fclose(csv);
+        double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::printf("sim [%zu/%zu] %-16s %-20s %s joints: %d periods (reach %d%s), %.2f s\n", n + 1, todo.size(),
+                    sc.name.c_str(), c.name.c_str(), joints.c_str(), r.periods, r.reach_periods,
+                    r.reach_converged ? "" : ", NOT converged", secs);
+        std::fflush(stdout);
+        runs.push_back({{"scenario", sc.name},
+                        {"robot", sc.robot},
+                        {"combination", c.name},
+                        {"joints", joints},
+                        {"dt", sc.params.dt},
+                        {"char_length", sc.params.char_length},
+                        {"log", (dir / "log.csv").string()},
+                        {"metrics", metrics_json(r)}});
+    }
+    fs::path res = fs::path(out) / (joints == "ideal" ? "results.json" : "results-lag.json");
+    std::ofstream(res) << runs.dump(2) << "\n";
+    std::printf("sim: results in %s\n", res.c_str());
+    return 0;
+}

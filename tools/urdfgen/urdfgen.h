@@ -1,0 +1,77 @@
+// urdfgen: URDF -> constant C tables (ks_model, firmware/core/ks_model.h). Shared declarations.
+#ifndef URDFGEN_H
+#define URDFGEN_H
+
+#include <Eigen/Geometry>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace urdfgen {
+
+// Bad input. what() is "ELEMENT: what is wrong (how to fix)"; main() prefixes "urdfgen: FILE: ".
+struct InputError : std::runtime_error {
+    InputError(const std::string &element, const std::string &problem, const std::string &fix)
+        : std::runtime_error(element + ": " + problem + " (" + fix + ")") {}
+};
+
+// One <joint> element as written in the file.
+struct RawJoint {
+    std::string name, type, parent, child;
+    bool has_limit = false;
+};
+
+// The parts of the URDF that urdfdom does not keep (file order) or does not check.
+struct RawRobot {
+    std::string name;
+    std::vector<std::string> links;  // file order
+    std::vector<RawJoint> joints;    // file order
+};
+
+// One movable joint of the generated model (ks_joint).
+struct GenJoint {
+    std::string name;
+    int parent = -1;
+    bool prismatic = false;
+    Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+    double lower = 0, upper = 0, velocity = 0;
+};
+
+// One end-effector of the generated model (ks_ee).
+struct GenEe {
+    std::string name;
+    int parent = -1;
+    Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
+};
+
+// Everything the C writer needs.
+struct GenModel {
+    std::string name;
+    std::vector<GenJoint> joints;
+    std::vector<GenEe> ees;
+    int task_dim = 6;
+};
+
+// True when s is a valid C identifier.
+bool is_c_identifier(const std::string &s);
+
+// Parses the XML with tinyxml and runs the checks that need the raw text or the file order.
+RawRobot read_raw(const std::string &xml);
+
+// Orders the joints depth-first from the root link (children in file order) after checking that
+// the links form one tree; returns indices into raw.joints.
+std::vector<size_t> tree_order(const RawRobot &raw);
+
+// Parses the XML with urdfdom and builds the model; ee_links empty = every leaf link in file order.
+GenModel build_model(const std::string &xml, const RawRobot &raw, const std::vector<std::string> &ee_links);
+
+// Writes the C definition of ks_robot_<name>; source is quoted in the header comment.
+std::string model_to_c(const GenModel &m, const std::string &source);
+
+// Writes the registry ks_robots[] / ks_robot_find() over the given robot names.
+std::string registry_to_c(const std::vector<std::string> &names);
+
+}  // namespace urdfgen
+
+#endif
