@@ -38,6 +38,8 @@ include firmware/robots/robots.mk
 include tests/tests.mk
 include tools/sim/sim.mk
 
+# keep intermediate objects and generated sources between runs
+.SECONDARY:
 .PHONY: all deps test demo clean
 all: $(ALL_TARGETS)
 	@$(MAKE_SIZE_REPORT)

@@ -19,8 +19,7 @@ $(ROBOT_GEN)/robots.list: FORCE
 $(ROBOT_GEN)/ks_robots.c: $(ROBOT_GEN)/robots.list $(URDFGEN)
 	$(URDFGEN) --registry $@ $(ROBOTS)
 
-# `make robots` generates all tables; naming ROBOT_C here also keeps make from treating the
-# generated sources as intermediate files and deleting them after the arm objects are built.
+# `make robots` generates all tables.
 .PHONY: robots
 robots: $(ROBOT_C)
 
