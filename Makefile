@@ -35,12 +35,15 @@ objs = $(patsubst %.cpp,$(BUILD)/$(1)/%.o,$(patsubst %.c,$(BUILD)/$(1)/%.o,$(2))
 include firmware/core/core.mk
 include tools/urdfgen/urdfgen.mk
 include firmware/robots/robots.mk
-include tests/tests.mk
 include tools/sim/sim.mk
+include tools/kdlref/kdlref.mk
+include tools/bench/bench.mk
+# last: test areas refer to the tools above
+include tests/tests.mk
 
 # keep intermediate objects and generated sources between runs
 .SECONDARY:
-.PHONY: all deps test demo clean
+.PHONY: all deps test demo bench clean
 all: $(ALL_TARGETS)
 	@$(MAKE_SIZE_REPORT)
 

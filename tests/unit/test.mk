@@ -3,14 +3,13 @@
 UNIT_DIR := $(BUILD)/san/tests/unit
 UNIT_CORE_OBJS = $(call objs,san,$(CORE_SRC) $(ROBOT_C))
 UNIT_LDFLAGS := -fsanitize=address,undefined
-UNIT_KDL_PKGS := orocos-kdl urdfdom
 
-# KDL / urdfdom headers; their -I dirs are /usr/include and /usr/include/eigen3, which GCC keeps as
-# system dirs, so -Werror does not apply to those headers
-$(UNIT_DIR)/test_kdl.o: HOST_CXXFLAGS += $(shell pkg-config --cflags $(UNIT_KDL_PKGS) 2>/dev/null)
+# KDL / urdfdom headers (tools/kdlref/kdlref.mk); their -I dirs are /usr/include and
+# /usr/include/eigen3, which GCC keeps as system dirs, so -Werror does not apply to those headers
+$(UNIT_DIR)/test_kdl.o: HOST_CXXFLAGS += $(KDLREF_CFLAGS)
 
-$(UNIT_DIR)/test_kdl: $(UNIT_DIR)/test_kdl.o $(UNIT_CORE_OBJS)
-	$(CXX) $(UNIT_LDFLAGS) $^ -o $@ $$(pkg-config --libs $(UNIT_KDL_PKGS)) -lcmocka -lm
+$(UNIT_DIR)/test_kdl: $(UNIT_DIR)/test_kdl.o $(call objs,san,$(KDLREF_SRC)) $(UNIT_CORE_OBJS)
+	$(CXX) $(UNIT_LDFLAGS) $^ -o $@ $(KDLREF_LIBS) -lcmocka -lm
 
 $(UNIT_DIR)/test_dls: $(UNIT_DIR)/test_dls.o $(UNIT_CORE_OBJS)
 	$(CXX) $(UNIT_LDFLAGS) $^ -o $@ -lcmocka -lm

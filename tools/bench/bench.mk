@@ -1,0 +1,12 @@
+# tools/bench: make bench prints planner period timings, ours against a KDL baseline.
+BENCH_SRC := tools/bench/bench.cpp tools/sim/scenarios.cpp host/common/task_motion.cpp $(KDLREF_SRC)
+BENCH := $(BUILD)/rel/tools/bench/kinsync-bench
+
+$(BUILD)/rel/tools/bench/%.o: INCLUDES += -Ihost/common -Itools/sim
+$(BUILD)/rel/tools/bench/%.o: HOST_CXXFLAGS += $(KDLREF_CFLAGS)
+$(BENCH): $(call objs,rel,$(BENCH_SRC)) $(call objs,rel,$(CORE_SRC) $(ROBOT_C))
+	$(CXX) -o $@ $^ $(KDLREF_LIBS) -lm
+
+.PHONY: bench
+bench: $(BENCH)
+	$(BENCH)
