@@ -66,9 +66,8 @@ void ks_params_default(ks_params *params)
     params->net.delta = 1e-5f;
 }
 
-ks_status ks_params_check(const ks_model *model, const ks_params *p)
+ks_status ks_params_check(const ks_params *p)
 {
-    (void)model;
     if (p->method != KS_METHOD_TRADITIONAL && p->method != KS_METHOD_SUBBASE) return KS_ERR_PARAMS;
     if (!(p->mu > 0.0f && p->mu < 1.0f) || !(p->lambda > 0.0f) || !isfinite(p->lambda)) return KS_ERR_PARAMS;
     if (!(p->dt > 0.0f) || !isfinite(p->dt) || !(p->char_length > 0.0f) || !isfinite(p->char_length))
@@ -85,7 +84,7 @@ ks_status ks_params_check(const ks_model *model, const ks_params *p)
 ks_status ks_planner_init(ks_planner *pl, const ks_model *model, const ks_params *params, const float *theta)
 {
     if (!check_model(model) || ks_segments_find(model, &pl->seg) != 0) return KS_ERR_MODEL;
-    ks_status st = ks_params_check(model, params);
+    ks_status st = ks_params_check(params);
     if (st != KS_OK) return st;
     if (!ks_all_finite(theta, model->n_joints)) return KS_ERR_FEEDBACK_NONFINITE;
     pl->model = model;
@@ -96,7 +95,7 @@ ks_status ks_planner_init(ks_planner *pl, const ks_model *model, const ks_params
 
 ks_status ks_planner_set_params(ks_planner *pl, const ks_params *params)
 {
-    ks_status st = ks_params_check(pl->model, params);
+    ks_status st = ks_params_check(params);
     if (st == KS_OK) pl->params = *params;
     return st;
 }

@@ -75,8 +75,8 @@ typedef struct {
 /* Default parameters: sub-base method with the network, the paper's Table 3 and 6 values, L = 1 m. */
 void ks_params_default(ks_params *params);
 
-/* Checks params against model; KS_OK or KS_ERR_PARAMS. */
-ks_status ks_params_check(const ks_model *model, const ks_params *params);
+/* Checks every parameter is finite and in range; KS_OK or KS_ERR_PARAMS. */
+ks_status ks_params_check(const ks_params *params);
 
 /* Binds model and params, finds the segments, starts the command at theta (measured). */
 ks_status ks_planner_init(ks_planner *pl, const ks_model *model, const ks_params *params, const float *theta);

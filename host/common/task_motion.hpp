@@ -4,7 +4,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-#include <string>
 #include <vector>
 
 namespace ks {
@@ -30,7 +29,6 @@ struct Grasp {
 };
 
 struct TaskMotion {
-    std::string name;
     std::vector<FrameMotion> frames;
     std::vector<Grasp> grasps;  // one per EE, in the robot's EE order
     double duration = 0.0;      // s of motion after the reach phase

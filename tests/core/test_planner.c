@@ -79,14 +79,14 @@ static void test_bad_params(void **state)
             p = good;
             *fields[f] = bad[b];
             int zero_ok = (fields[f] == &p.subbase_gain[2] || fields[f] == &p.net.eta) && bad[b] == 0.0f;
-            assert_int_equal(ks_params_check(dual(), &p), zero_ok ? KS_OK : KS_ERR_PARAMS);
+            assert_int_equal(ks_params_check(&p), zero_ok ? KS_OK : KS_ERR_PARAMS);
         }
     p = good;
     p.mu = 1.0f;
     assert_int_equal(ks_planner_set_params(&pl, &p), KS_ERR_PARAMS);
     assert_float_equal(pl.params.mu, good.mu, 0.0f); /* the old parameters stay */
     p.method = (ks_method)7;
-    assert_int_equal(ks_params_check(dual(), &p), KS_ERR_PARAMS);
+    assert_int_equal(ks_params_check(&p), KS_ERR_PARAMS);
 }
 
 static void test_bad_model(void **state)

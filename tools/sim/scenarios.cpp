@@ -31,7 +31,6 @@ Scenario three_arm_reach()
     const double deg[15] = {-5, 5, 5, 30, 20, 20, 20, -70, 20, 20, 20, 10, 10, 20, 20};
     for (double d : deg) s.start.push_back(static_cast<float>(d * kDeg));
     const double xyphi[3][3] = {{2.49, 2.79, 1.536}, {5.0, -0.70, 1.536}, {4.49, 1.50, 1.536}};
-    s.task.name = "static";
     s.task.frames.push_back(FrameMotion{});  // the object, fixed at the base origin
     for (const auto &t : xyphi)
         s.task.grasps.push_back(grasp_at(s.task, 0, pose_from_rotvec({t[0], t[1], 0}, {0, 0, t[2]})));
@@ -63,7 +62,6 @@ Scenario dual_arm_task(const std::string &name, double period, const Eigen::Vect
     s.robot = "dual_arm_13";
     s.params = dual_arm_params();
     s.start = pre_grasp(grasp);
-    s.task.name = name;
     s.task.duration = 2.0 * period;
     FrameMotion f;
     f.start.translation() = centre_mm * kMm;
