@@ -33,6 +33,7 @@ $(foreach v,$(VARIANTS),$(eval $(call variant_rules,$(v))))
 objs = $(patsubst %.cpp,$(BUILD)/$(1)/%.o,$(patsubst %.c,$(BUILD)/$(1)/%.o,$(2)))
 
 include firmware/core/core.mk
+include firmware/bus/bus.mk
 include tools/urdfgen/urdfgen.mk
 include firmware/robots/robots.mk
 include tools/sim/sim.mk
