@@ -34,11 +34,17 @@ objs = $(patsubst %.cpp,$(BUILD)/$(1)/%.o,$(patsubst %.c,$(BUILD)/$(1)/%.o,$(2))
 
 include firmware/core/core.mk
 include firmware/bus/bus.mk
+include firmware/canopen/canopen.mk
+include firmware/link/link.mk
+include firmware/app/app.mk
+include firmware/port/posix/posix.mk
 include tools/urdfgen/urdfgen.mk
 include firmware/robots/robots.mk
 include tools/sim/sim.mk
 include tools/kdlref/kdlref.mk
 include tools/bench/bench.mk
+include tools/jointsim/jointsim.mk
+include tools/hil/hil.mk
 # last: test areas refer to the tools above
 include tests/tests.mk
 

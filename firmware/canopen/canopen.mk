@@ -1,0 +1,1 @@
+# firmware/canopen: (being written)

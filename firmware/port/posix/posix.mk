@@ -1,0 +1,1 @@
+# firmware/port/posix: (being written)
