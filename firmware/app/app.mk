@@ -1,1 +1,3 @@
-# firmware/app: (being written)
+# firmware/app: the control loop shared by every port.
+APP_SRC := $(wildcard firmware/app/*.c)
+INCLUDES += -Ifirmware/app
