@@ -1,0 +1,22 @@
+# tests/bus: the bus codecs against firmware/bus/kinsync.dbc (cantools, both directions, every
+# message), link reassembly / task setup (CMocka) and a 10^5-frame fuzz of every decoder.
+# ASan + UBSan variant; run from the repo root.
+BUSTEST_DIR := $(BUILD)/san/tests/bus
+BUSTEST_OBJS = $(call objs,san,$(BUS_SRC) $(LINK_SRC))
+BUSTEST_LDFLAGS := -fsanitize=address,undefined
+BUSTEST_CLI := $(BUSTEST_DIR)/codec_cli
+BUSTEST_CMOCKA := $(BUSTEST_DIR)/test_link $(BUSTEST_DIR)/test_link_fuzz
+
+$(BUSTEST_CLI): $(BUSTEST_DIR)/codec_cli.o $(BUSTEST_OBJS)
+	$(CC) $(BUSTEST_LDFLAGS) $^ -o $@ -lm
+
+$(BUSTEST_CMOCKA): $(BUSTEST_DIR)/%: $(BUSTEST_DIR)/%.o $(BUSTEST_OBJS)
+	$(CC) $(BUSTEST_LDFLAGS) $^ -o $@ -lcmocka -lm
+
+# the script finds the venv (KS_VENV or ~/.cache/kinsync/venv) and $(BUSTEST_CLI) itself
+TESTS += tests/bus/test_dbc_codecs.py $(BUSTEST_CMOCKA)
+TEST_DEPS += $(BUSTEST_CLI) $(BUSTEST_CMOCKA)
+
+.PHONY: test-bus
+test-bus: $(BUSTEST_CLI) $(BUSTEST_CMOCKA)
+	tests/run-all.sh tests/bus/test_dbc_codecs.py $(BUSTEST_CMOCKA)
