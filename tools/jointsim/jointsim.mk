@@ -1,1 +1,12 @@
-# tools/jointsim: (being written)
+# tools/jointsim: simulated CiA 402 drives on SocketCAN (kinsync-jointsim), rel variant.
+# drive.c and control.c use no OS call (unit-tested in tests/jointsim); main.c is the Linux side.
+JOINTSIM_LIB_SRC := tools/jointsim/drive.c tools/jointsim/control.c
+JOINTSIM_SRC := tools/jointsim/main.c $(JOINTSIM_LIB_SRC)
+JOINTSIM := $(BUILD)/rel/tools/jointsim/kinsync-jointsim
+
+$(JOINTSIM): $(call objs,rel,$(JOINTSIM_SRC) $(BUS_SRC) $(ROBOT_C))
+	$(CC) -o $@ $^ -lm
+
+ALL_TARGETS += $(JOINTSIM)
+.PHONY: jointsim
+jointsim: $(JOINTSIM)

@@ -1,0 +1,520 @@
+/* kinsync-jointsim: simulated CiA 402 drives, one per joint of a robot, on one SocketCAN interface.
+ * The drive logic is drive.c (no OS); this file is the Linux side: options, the raw CAN socket, the event
+ * loop (poll on the socket, a 1 ms timer, the control FIFO and the signals), logging. docs/jointsim.md. */
+#define _GNU_SOURCE
+#include <errno.h>
+#include <fcntl.h>
+#include <getopt.h>
+#include <math.h>
+#include <net/if.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/ioctl.h>
+#include <sys/signalfd.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/timerfd.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <linux/can.h>
+#include <linux/can/raw.h>
+
+#include "control.h"
+#include "drive.h"
+#include "ks_cia.h"
+#include "ks_counts.h"
+#include "ks_robots.h"
+
+#define PROG "kinsync-jointsim"
+#define MAX_INJECTS 64
+#define TICK_NS 1000000L /* 1 ms */
+
+static const char usage_text[] =
+    "usage: " PROG " --can IF --robot NAME [options]\n"
+    "Simulated CiA 402 drives (CSP) for every joint of a robot on SocketCAN interface IF:\n"
+    "joint j is node j+1. NMT, heartbeat (0x1017), expedited SDO server, RPDO1/TPDO1 at SYNC,\n"
+    "first-order lag following with the robot's velocity limits, fault injection.\n"
+    "\n"
+    "  --can IF            CAN interface (vcan0 in the rig, can0 on a real bus)\n"
+    "  --robot NAME        robot model (its joint count, limits and velocities)\n"
+    "  --nodes N           simulate the first N joints only (default: all)\n"
+    "  --tau S             lag time constant in seconds (default 0.02; 0: velocity limit only)\n"
+    "  --start Q1,Q2,...   joint positions at power-on, rad (or m), one per drive (default 0)\n"
+    "  --control PATH      read actions, one per line, from PATH: a FIFO (created when missing)\n"
+    "                      or a regular file that is followed as it grows\n"
+    "  --inject 'T:ACTION' run ACTION T seconds after start (repeatable), e.g. '2.5:silence 3'\n"
+    "  --seed N            seed of the frame-drop random streams (default 1)\n"
+    "  --log FILE          log actions, state changes and the 1 s status line to FILE (default stderr)\n"
+    "  --help              this text\n"
+    "\n"
+    "Actions (NODE is 1..N or all):\n"
+    "  silence NODE        the drive sends nothing and answers nothing\n"
+    "  restore NODE        end silence, stick and drop; clear an EMCY warning\n"
+    "  stick NODE          position frozen although enabled\n"
+    "  emcy NODE CODE [fault]  send EMCY 0x80+NODE with CODE (e.g. 0x2310); fault: enter FAULT\n"
+    "  fault NODE          FAULT state (statusword fault bit), no EMCY\n"
+    "  drop FRACTION       every drive loses that fraction of its outgoing frames (0..1)\n"
+    "  drop NODE FRACTION  one drive does\n"
+    "  status              print the status line now\n"
+    "  quit                stop (as SIGINT / SIGTERM do)\n"
+    "\n"
+    "Exit status: 0 stopped by signal or quit, 1 runtime error (no CAN, no interface), 2 bad option.\n";
+
+typedef struct {
+    double t;
+    ks_action a;
+    int done;
+} inject;
+
+static FILE *log_fp;
+static struct timespec t0;
+static int can_fd = -1;
+
+static double elapsed_s(void)
+{
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    return (double)(now.tv_sec - t0.tv_sec) + (double)(now.tv_nsec - t0.tv_nsec) * 1e-9;
+}
+
+static uint32_t now_us(void)
+{
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    int64_t us = (int64_t)(now.tv_sec - t0.tv_sec) * 1000000 + (now.tv_nsec - t0.tv_nsec) / 1000;
+    return (uint32_t)us;
+}
+
+static void logf_(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static void logf_(const char *fmt, ...)
+{
+    fprintf(log_fp, "[%9.3f] ", elapsed_s());
+    va_list ap;
+    va_start(ap, fmt);
+    vfprintf(log_fp, fmt, ap);
+    va_end(ap);
+    fputc('\n', log_fp);
+    fflush(log_fp);
+}
+
+static void usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2), noreturn));
+static void usage_error(const char *fmt, ...)
+{
+    fprintf(stderr, PROG ": error: ");
+    va_list ap;
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fprintf(stderr, "\n(" PROG " --help lists the options)\n");
+    exit(2);
+}
+
+static void runtime_error(const char *fmt, ...) __attribute__((format(printf, 1, 2), noreturn));
+static void runtime_error(const char *fmt, ...)
+{
+    fprintf(stderr, PROG ": error: ");
+    va_list ap;
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+    exit(1);
+}
+
+/* ---- CAN ---------------------------------------------------------------------------------------- */
+
+static int can_send(void *ctx, const ks_can_frame *f)
+{
+    (void)ctx;
+    struct can_frame cf;
+    memset(&cf, 0, sizeof cf);
+    cf.can_id = f->id & CAN_SFF_MASK;
+    cf.len = f->dlc > 8 ? 8 : f->dlc;
+    memcpy(cf.data, f->data, cf.len);
+    return write(can_fd, &cf, sizeof cf) == (ssize_t)sizeof cf ? 0 : -1;
+}
+
+static int open_can(const char *ifname)
+{
+    int fd = socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
+    if (fd < 0) {
+        if (errno == EAFNOSUPPORT || errno == EPROTONOSUPPORT)
+            runtime_error("cannot open a CAN socket for '%s' (%s): this kernel has no CAN support: run inside the rig "
+                          "(make hil)", ifname, strerror(errno));
+        runtime_error("cannot open a CAN socket for '%s': %s (are the can and can-raw modules loadable?)", ifname,
+                      strerror(errno));
+    }
+    if (strlen(ifname) >= IFNAMSIZ) runtime_error("interface name '%s' is longer than %d characters", ifname, IFNAMSIZ - 1);
+    unsigned idx = if_nametoindex(ifname);
+    if (idx == 0)
+        runtime_error("no CAN interface '%s' (create a virtual one: ip link add dev %s type vcan && ip link set up %s)",
+                      ifname, ifname, ifname);
+    struct ifreq ifr;
+    memset(&ifr, 0, sizeof ifr);
+    memcpy(ifr.ifr_name, ifname, strlen(ifname));
+    if (ioctl(fd, SIOCGIFFLAGS, &ifr) == 0 && !(ifr.ifr_flags & IFF_UP))
+        runtime_error("CAN interface '%s' is down (ip link set up %s)", ifname, ifname);
+    struct sockaddr_can addr;
+    memset(&addr, 0, sizeof addr);
+    addr.can_family = AF_CAN;
+    addr.can_ifindex = (int)idx;
+    if (bind(fd, (struct sockaddr *)&addr, sizeof addr) != 0)
+        runtime_error("cannot bind to '%s': %s (is it a CAN interface?)", ifname, strerror(errno));
+    return fd;
+}
+
+/* ---- control input ------------------------------------------------------------------------------ */
+
+typedef struct {
+    const char *path;
+    int fd;
+    int is_fifo;
+    int created;
+    char line[256];
+    size_t used;
+    int overflow;
+} control_in;
+
+static void open_control(control_in *c, const char *path)
+{
+    memset(c, 0, sizeof *c);
+    c->fd = -1;
+    c->path = path;
+    if (path == NULL) return;
+    struct stat st;
+    if (stat(path, &st) != 0) {
+        if (errno != ENOENT) runtime_error("control '%s': %s", path, strerror(errno));
+        if (mkfifo(path, 0600) != 0) runtime_error("cannot create the control FIFO '%s': %s", path, strerror(errno));
+        c->created = 1;
+        if (stat(path, &st) != 0) runtime_error("control '%s': %s", path, strerror(errno));
+    }
+    if (S_ISFIFO(st.st_mode)) {
+        /* read-write: we hold a writer ourselves, so writers coming and going never make it hang up */
+        c->fd = open(path, O_RDWR | O_NONBLOCK | O_CLOEXEC);
+        c->is_fifo = 1;
+    } else if (S_ISREG(st.st_mode)) {
+        c->fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    } else {
+        runtime_error("control '%s' is neither a FIFO nor a regular file", path);
+    }
+    if (c->fd < 0) runtime_error("cannot open control '%s': %s", path, strerror(errno));
+}
+
+typedef struct {
+    ks_drive *drives;
+    int n;
+    uint32_t frames_in;
+    int quit;
+} sim;
+
+static void status_line(const sim *s)
+{
+    char buf[2048];
+    ks_status_format(buf, sizeof buf, s->frames_in, s->drives, s->n);
+    logf_("status %s", buf);
+}
+
+static void run_action(sim *s, const ks_action *a, const char *origin)
+{
+    char text[96];
+    ks_action_format(a, text, sizeof text);
+    if (a->kind == KS_ACT_STATUS) {
+        status_line(s);
+        return;
+    }
+    if (a->kind == KS_ACT_QUIT) {
+        logf_("%s: quit", origin);
+        s->quit = 1;
+        return;
+    }
+    if (ks_action_apply(a, s->drives, s->n, now_us()) != 0) {
+        logf_("%s: %s: no node %u (drives are 1..%d)", origin, text, (unsigned)a->node, s->n);
+        return;
+    }
+    logf_("%s: %s", origin, text);
+}
+
+static void control_line(sim *s, const char *line)
+{
+    ks_action a;
+    char err[200];
+    int r = ks_action_parse(line, &a, err, sizeof err);
+    if (r < 0)
+        logf_("control: ignored '%s': %s", line, err);
+    else if (r > 0)
+        run_action(s, &a, "control");
+}
+
+static void read_control(control_in *c, sim *s)
+{
+    if (c->fd < 0) return;
+    char buf[512];
+    for (;;) {
+        ssize_t r = read(c->fd, buf, sizeof buf);
+        if (r <= 0) {
+            if (r < 0 && errno != EAGAIN && errno != EINTR) logf_("control: read: %s", strerror(errno));
+            return;
+        }
+        for (ssize_t i = 0; i < r; i++) {
+            char ch = buf[i];
+            if (ch == '\n') {
+                c->line[c->used] = '\0';
+                if (c->overflow)
+                    logf_("control: ignored a line longer than %zu characters", sizeof c->line - 1);
+                else
+                    control_line(s, c->line);
+                c->used = 0;
+                c->overflow = 0;
+            } else if (c->used + 1 < sizeof c->line) {
+                c->line[c->used++] = ch == '\r' ? ' ' : ch;
+            } else {
+                c->overflow = 1;
+            }
+        }
+    }
+}
+
+/* ---- state change log --------------------------------------------------------------------------- */
+
+typedef struct {
+    uint8_t nmt;
+    ks_drive_state state;
+    uint32_t aborts;
+} snapshot;
+
+static void log_changes(const sim *s, snapshot *snap)
+{
+    for (int i = 0; i < s->n; i++) {
+        const ks_drive *d = &s->drives[i];
+        if (d->nmt != snap[i].nmt)
+            logf_("node %u: NMT %s -> %s", (unsigned)d->cfg.node, ks_drive_nmt_name(snap[i].nmt),
+                  ks_drive_nmt_name(d->nmt));
+        if (d->state != snap[i].state)
+            logf_("node %u: 402 %s -> %s (statusword 0x%04X)", (unsigned)d->cfg.node, ks_drive_state_name(snap[i].state),
+                  ks_drive_state_name(d->state), (unsigned)ks_drive_statusword(d));
+        if (d->stats.sdo_aborts != snap[i].aborts)
+            logf_("node %u: SDO abort 0x%04X:%02X code 0x%08X", (unsigned)d->cfg.node, (unsigned)d->last_abort_index,
+                  (unsigned)d->last_abort_sub, (unsigned)d->last_abort_code);
+        snap[i].nmt = d->nmt;
+        snap[i].state = d->state;
+        snap[i].aborts = d->stats.sdo_aborts;
+    }
+}
+
+/* ---- options ------------------------------------------------------------------------------------ */
+
+static long parse_long(const char *opt, const char *s, long lo, long hi)
+{
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 0);
+    if (errno != 0 || end == s || *end != '\0' || v < lo || v > hi)
+        usage_error("%s '%s' is not an integer in %ld..%ld", opt, s, lo, hi);
+    return v;
+}
+
+static int parse_start(const char *s, double *q, int max)
+{
+    int n = 0;
+    const char *p = s;
+    for (;;) {
+        char *end;
+        errno = 0;
+        double v = strtod(p, &end);
+        if (errno != 0 || end == p || !isfinite(v)) usage_error("--start '%s': '%s' is not a number", s, p);
+        if (n == max) usage_error("--start '%s': more than %d values", s, max);
+        q[n++] = v;
+        if (*end == '\0') return n;
+        if (*end != ',') usage_error("--start '%s': values are separated by commas", s);
+        p = end + 1;
+    }
+}
+
+static void list_robots(void)
+{
+    fprintf(stderr, "robots:");
+    for (int i = 0; ks_robots[i] != NULL; i++) fprintf(stderr, " %s", ks_robots[i]->name);
+    fprintf(stderr, "\n");
+}
+
+int main(int argc, char **argv)
+{
+    const char *ifname = NULL, *robot = NULL, *control_path = NULL, *log_path = NULL, *start_arg = NULL;
+    long nodes = -1, seed = 1;
+    double tau = 0.02;
+    static inject injects[MAX_INJECTS];
+    int n_injects = 0;
+
+    enum { O_CAN = 1, O_ROBOT, O_NODES, O_TAU, O_CONTROL, O_INJECT, O_SEED, O_LOG, O_START, O_HELP };
+    static const struct option opts[] = {
+        {"can", required_argument, NULL, O_CAN},       {"robot", required_argument, NULL, O_ROBOT},
+        {"nodes", required_argument, NULL, O_NODES},   {"tau", required_argument, NULL, O_TAU},
+        {"control", required_argument, NULL, O_CONTROL}, {"inject", required_argument, NULL, O_INJECT},
+        {"seed", required_argument, NULL, O_SEED},     {"log", required_argument, NULL, O_LOG},
+        {"start", required_argument, NULL, O_START},   {"help", no_argument, NULL, O_HELP},
+        {NULL, 0, NULL, 0}};
+    opterr = 0;
+    int c;
+    while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
+        switch (c) {
+        case O_CAN: ifname = optarg; break;
+        case O_ROBOT: robot = optarg; break;
+        case O_NODES: nodes = parse_long("--nodes", optarg, 1, KS_BUS_MAX_NODE); break;
+        case O_TAU: {
+            char *end;
+            errno = 0;
+            tau = strtod(optarg, &end);
+            if (errno != 0 || end == optarg || *end != '\0' || !(tau >= 0.0 && tau <= 10.0))
+                usage_error("--tau '%s' is not a time constant in 0..10 s", optarg);
+            break;
+        }
+        case O_CONTROL: control_path = optarg; break;
+        case O_INJECT: {
+            if (n_injects == MAX_INJECTS) usage_error("more than %d --inject actions", MAX_INJECTS);
+            char err[256];
+            inject *in = &injects[n_injects];
+            if (ks_inject_parse(optarg, &in->t, &in->a, err, sizeof err) != 0) usage_error("%s", err);
+            n_injects++;
+            break;
+        }
+        case O_SEED: seed = parse_long("--seed", optarg, 0, 0xFFFFFFFFL); break;
+        case O_LOG: log_path = optarg; break;
+        case O_START: start_arg = optarg; break;
+        case O_HELP: fputs(usage_text, stdout); return 0;
+        case ':': usage_error("option %s needs a value", argv[optind - 1]);
+        default: usage_error("unknown option '%s'", argv[optind - 1]);
+        }
+    }
+    if (optind < argc) usage_error("unexpected argument '%s'", argv[optind]);
+    if (ifname == NULL) usage_error("--can IF is required (e.g. --can vcan0)");
+    if (robot == NULL) usage_error("--robot NAME is required");
+    const ks_model *m = ks_robot_find(robot);
+    if (m == NULL) {
+        list_robots();
+        usage_error("unknown robot '%s'", robot);
+    }
+    int n_max = m->n_joints < KS_BUS_MAX_NODE ? m->n_joints : KS_BUS_MAX_NODE;
+    if (nodes > n_max) usage_error("--nodes %ld: robot %s has %d joints", nodes, m->name, n_max);
+    int n = nodes > 0 ? (int)nodes : n_max;
+    double start[KS_MAX_JOINTS];
+    int n_start = 0;
+    if (start_arg != NULL) {
+        n_start = parse_start(start_arg, start, KS_MAX_JOINTS);
+        if (n_start != n) usage_error("--start has %d values for %d drives", n_start, n);
+    }
+    for (int i = 0; i < n_injects; i++)
+        if (injects[i].a.node > n)
+            usage_error("--inject: node %u does not exist (drives are 1..%d)", (unsigned)injects[i].a.node, n);
+
+    log_fp = stderr;
+    if (log_path != NULL) {
+        log_fp = fopen(log_path, "w");
+        if (log_fp == NULL) runtime_error("cannot write the log '%s': %s", log_path, strerror(errno));
+    }
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+
+    can_fd = open_can(ifname);
+    control_in ctl;
+    open_control(&ctl, control_path);
+
+    sigset_t mask;
+    sigemptyset(&mask);
+    sigaddset(&mask, SIGINT);
+    sigaddset(&mask, SIGTERM);
+    sigprocmask(SIG_BLOCK, &mask, NULL);
+    int sig_fd = signalfd(-1, &mask, SFD_NONBLOCK | SFD_CLOEXEC);
+    int tick_fd = timerfd_create(CLOCK_MONOTONIC, TFD_NONBLOCK | TFD_CLOEXEC);
+    if (sig_fd < 0 || tick_fd < 0) runtime_error("signalfd / timerfd: %s", strerror(errno));
+    struct itimerspec its = {.it_interval = {0, TICK_NS}, .it_value = {0, TICK_NS}};
+    if (timerfd_settime(tick_fd, 0, &its, NULL) != 0) runtime_error("timerfd_settime: %s", strerror(errno));
+
+    static ks_drive drives[KS_BUS_MAX_NODE];
+    static snapshot snap[KS_BUS_MAX_NODE];
+    sim s = {.drives = drives, .n = n};
+    ks_can_tx tx = {.send = can_send, .ctx = NULL};
+    logf_("%s: %d drives (nodes 1..%d) of %s on %s, tau %.3f s, seed %ld%s%s", PROG, n, n, m->name, ifname, tau, seed,
+          control_path ? ", control " : "", control_path ? control_path : "");
+    for (int j = 0; j < n; j++) {
+        ks_drive_config cfg;
+        ks_drive_config_joint(&cfg, m, j, tau, (uint32_t)seed);
+        if (n_start) cfg.start_counts = ks_to_counts((float)start[j], cfg.prismatic);
+        ks_drive_init(&drives[j], &cfg, tx, now_us());
+        snap[j].nmt = drives[j].nmt;
+        snap[j].state = drives[j].state;
+    }
+    logf_("boot-up sent: drives pre-operational, 402 %s", ks_drive_state_name(drives[0].state));
+
+    double next_status = 1.0, next_file_poll = 0.0;
+    const char *stop_reason = "quit";
+    while (!s.quit) {
+        struct pollfd pfd[4] = {{.fd = can_fd, .events = POLLIN}, {.fd = tick_fd, .events = POLLIN},
+                                {.fd = sig_fd, .events = POLLIN}, {.fd = ctl.is_fifo ? ctl.fd : -1, .events = POLLIN}};
+        if (poll(pfd, 4, -1) < 0) {
+            if (errno == EINTR) continue;
+            runtime_error("poll: %s", strerror(errno));
+        }
+        if (pfd[2].revents & POLLIN) {
+            struct signalfd_siginfo si;
+            if (read(sig_fd, &si, sizeof si) == (ssize_t)sizeof si) {
+                stop_reason = si.ssi_signo == SIGINT ? "SIGINT" : "SIGTERM";
+                break;
+            }
+        }
+        if (pfd[0].revents & (POLLERR | POLLHUP | POLLNVAL)) runtime_error("CAN socket on '%s' failed", ifname);
+        if (pfd[0].revents & POLLIN) {
+            struct can_frame cf;
+            ssize_t r;
+            while ((r = read(can_fd, &cf, sizeof cf)) == (ssize_t)sizeof cf) {
+                if (cf.can_id & (CAN_EFF_FLAG | CAN_RTR_FLAG | CAN_ERR_FLAG)) continue;
+                ks_can_frame f;
+                memset(&f, 0, sizeof f);
+                f.id = cf.can_id & CAN_SFF_MASK;
+                f.dlc = cf.len > 8 ? 8 : cf.len;
+                memcpy(f.data, cf.data, f.dlc);
+                s.frames_in++;
+                uint32_t t = now_us();
+                for (int j = 0; j < n; j++) ks_drive_on_frame(&drives[j], &f, t);
+            }
+            if (r < 0 && errno != EAGAIN && errno != EINTR) runtime_error("reading '%s': %s", ifname, strerror(errno));
+        }
+        if (pfd[3].revents & POLLIN) read_control(&ctl, &s);
+        if (pfd[1].revents & POLLIN) {
+            uint64_t expirations;
+            if (read(tick_fd, &expirations, sizeof expirations) < 0 && errno != EAGAIN)
+                runtime_error("timerfd: %s", strerror(errno));
+            uint32_t t = now_us();
+            for (int j = 0; j < n; j++) ks_drive_advance(&drives[j], t);
+            double el = elapsed_s();
+            for (int i = 0; i < n_injects; i++) {
+                if (injects[i].done || el < injects[i].t) continue;
+                injects[i].done = 1;
+                char origin[48];
+                snprintf(origin, sizeof origin, "inject at %.3f s", injects[i].t);
+                run_action(&s, &injects[i].a, origin);
+            }
+            if (!ctl.is_fifo && ctl.fd >= 0 && el >= next_file_poll) {
+                read_control(&ctl, &s);
+                next_file_poll = el + 0.1;
+            }
+            if (el >= next_status) {
+                status_line(&s);
+                next_status += 1.0;
+                if (next_status < el) next_status = el + 1.0;
+            }
+        }
+        log_changes(&s, snap);
+    }
+    log_changes(&s, snap);
+    logf_("stopping (%s)", stop_reason);
+    status_line(&s);
+    if (ctl.created) unlink(ctl.path);
+    close(can_fd);
+    if (log_fp != stderr) fclose(log_fp);
+    return 0;
+}
