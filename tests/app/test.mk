@@ -1,8 +1,13 @@
-# tests/app: the firmware app loop's pieces on an in-memory bus, ASan + UBSan build.
-APP_TEST_BINS := $(BUILD)/san/tests/app/test_targets
+# tests/app: the firmware app loop on an in-memory bus with simulated drives, ASan + UBSan build.
+APP_TEST_BINS := $(BUILD)/san/tests/app/test_targets $(BUILD)/san/tests/app/test_loop
+SAN_LINK := -fsanitize=address,undefined
 
 $(BUILD)/san/tests/app/test_targets: $(BUILD)/san/tests/app/test_targets.o $(call objs,san,firmware/app/ks_targets.c $(CORE_SRC))
-	$(CC) -fsanitize=address,undefined -o $@ $^ -lcmocka -lm
+	$(CC) $(SAN_LINK) -o $@ $^ -lcmocka -lm
+
+$(BUILD)/san/tests/app/%.o: INCLUDES += -Itools/jointsim
+$(BUILD)/san/tests/app/test_loop: $(call objs,san,tests/app/test_loop.c tests/app/loop_rig.c tools/jointsim/drive.c $(FW_SRC))
+	$(CC) $(SAN_LINK) -o $@ $^ -lcmocka -lm
 
 TESTS += $(APP_TEST_BINS)
 TEST_DEPS += $(APP_TEST_BINS)

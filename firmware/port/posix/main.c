@@ -1,0 +1,155 @@
+/* kinsync-fw: the firmware control loop as a Linux process on SocketCAN (the "native" board). */
+#define _GNU_SOURCE
+#include <errno.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "ks_app.h"
+#include "ks_robots.h"
+#include "socketcan.h"
+
+static volatile sig_atomic_t stop_requested;
+
+static void on_signal(int sig)
+{
+    (void)sig;
+    stop_requested = 1;
+}
+
+static uint64_t mono_us(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (uint64_t)ts.tv_sec * 1000000u + (uint64_t)ts.tv_nsec / 1000u;
+}
+
+static uint32_t clock_us(void *ctx)
+{
+    (void)ctx;
+    return (uint32_t)mono_us();
+}
+
+static int send_frame(void *ctx, const ks_can_frame *f) { return ks_socketcan_send(*(int *)ctx, f); }
+
+static void usage(FILE *f)
+{
+    fprintf(f, "usage: kinsync-fw --can IF --robot NAME [--rate HZ] [--help]\n"
+               "Runs the kinsync planner loop on SocketCAN interface IF as the CANopen manager of the\n"
+               "robot's CiA 402 drives (node j+1 drives joint j) and the end of the host link.\n"
+               "  --can IF       CAN interface (can0 with a USB-CAN adapter, vcan0 in the rig)\n"
+               "  --robot NAME   robot model:");
+    for (const ks_model *const *m = ks_robots; *m; m++) fprintf(f, " %s", (*m)->name);
+    fprintf(f, "\n  --rate HZ      control rate, SYNC period = 1/HZ (default 100, 1..1000)\n");
+}
+
+static int parse_args(int argc, char **argv, const char **can, const ks_model **model, unsigned *rate)
+{
+    for (int a = 1; a < argc; a++) {
+        const char *opt = argv[a];
+        if (!strcmp(opt, "--help") || !strcmp(opt, "-h")) {
+            usage(stdout);
+            exit(0);
+        }
+        if (a + 1 >= argc) {
+            fprintf(stderr, "kinsync-fw: %s needs a value (see --help)\n", opt);
+            return -1;
+        }
+        const char *v = argv[++a];
+        if (!strcmp(opt, "--can")) {
+            *can = v;
+        } else if (!strcmp(opt, "--robot")) {
+            *model = ks_robot_find(v);
+            if (!*model) {
+                fprintf(stderr, "kinsync-fw: unknown robot '%s' (see --help for the robots built in)\n", v);
+                return -1;
+            }
+        } else if (!strcmp(opt, "--rate")) {
+            char *end;
+            unsigned long r = strtoul(v, &end, 10);
+            if (*end || r < 1 || r > 1000) {
+                fprintf(stderr, "kinsync-fw: --rate takes a whole number of Hz from 1 to 1000, not '%s'\n", v);
+                return -1;
+            }
+            *rate = (unsigned)r;
+        } else {
+            fprintf(stderr, "kinsync-fw: unknown option '%s' (see --help)\n", opt);
+            return -1;
+        }
+    }
+    if (!*can || !*model) {
+        fprintf(stderr, "kinsync-fw: --can and --robot are required (see --help)\n");
+        return -1;
+    }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    const char *can = NULL;
+    const ks_model *model = NULL;
+    unsigned rate = 100;
+    if (parse_args(argc, argv, &can, &model, &rate) != 0) return 2;
+    char why[256];
+    int fd = ks_socketcan_open(can, why, sizeof why);
+    if (fd < 0) {
+        fprintf(stderr, "kinsync-fw: %s\n", why);
+        return 1;
+    }
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+
+    const uint64_t period = 1000000u / rate;
+    ks_app_config cfg;
+    ks_app_config_default(&cfg, model, (uint32_t)period);
+    cfg.clock = clock_us;
+    static ks_app app;
+    ks_can_tx tx = {send_frame, &fd};
+    uint64_t now = mono_us(), next = now + period, next_status = now + 1000000u;
+    ks_app_init(&app, &cfg, &tx, (uint32_t)now);
+    fprintf(stderr, "kinsync-fw: %s on %s at %u Hz\n", model->name, can, rate);
+
+    while (!stop_requested) {
+        /* sleep until the next period start or the app's next deadline, waking for frames */
+        uint64_t wake = next, due = now + ks_app_next_wakeup(&app, (uint32_t)now);
+        if (due < wake) wake = due;
+        struct timespec ts = {0, 0};
+        if (wake > now) ts = (struct timespec){(time_t)((wake - now) / 1000000u), (long)((wake - now) % 1000000u) * 1000};
+        struct pollfd pfd = {fd, POLLIN, 0};
+        if (ppoll(&pfd, 1, &ts, NULL) < 0 && errno != EINTR) {
+            fprintf(stderr, "kinsync-fw: poll on %s failed: %s\n", can, strerror(errno));
+            break;
+        }
+        ks_can_frame f;
+        int r;
+        while ((r = ks_socketcan_recv(fd, &f)) == 1) ks_app_on_frame(&app, &f, (uint32_t)mono_us());
+        if (r < 0) {
+            fprintf(stderr, "kinsync-fw: reading %s failed: %s (interface down?)\n", can, strerror(errno));
+            break;
+        }
+        now = mono_us();
+        if (now >= next) {
+            uint32_t missed = (uint32_t)((now - next) / period); /* whole periods the loop slept through */
+            next += (uint64_t)(missed + 1) * period;
+            ks_app_period(&app, (uint32_t)now, missed);
+        }
+        ks_app_poll(&app, (uint32_t)now);
+        if (now >= next_status) {
+            char line[200];
+            ks_app_status_line(&app, line, sizeof line);
+            fprintf(stderr, "kinsync-fw: %s\n", line);
+            next_status += 1000000u;
+        }
+    }
+    fprintf(stderr, "kinsync-fw: stopping: drives to a safe state\n");
+    ks_app_shutdown(&app, (uint32_t)mono_us());
+    close(fd);
+    return 0;
+}

@@ -1,0 +1,221 @@
+/* The app loop end to end on an in-memory bus: configuration, enable, the reach to a grasp, and each
+ * fault path of DESIGN.md section 8 (silent drive, lost heartbeat, drive fault, EMCY, stale target,
+ * malformed frames), with simulated CiA 402 drives. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "ks_counts.h"
+#include "ks_math.h"
+#include "ks_robots.h"
+#include "loop_rig.h"
+
+static loop_rig rig;
+static const float GOAL[13] = {-2.0f, 1.97f, 0.0f, -1.76f, -0.01f, 0.22f, 0.01f, -0.33f, 0.01f, 0.47f, 0.0f, 2.58f, -3.14f};
+
+/* Drives 0.1 rad from GOAL; the task: EE i at its pose in GOAL, frame 0 resting at the origin. */
+static void start_rig(void)
+{
+    const ks_model *m = ks_robot_find("dual_arm_13");
+    float q0[13];
+    for (int j = 0; j < 13; j++) q0[j] = GOAL[j] + ((j % 2) ? -0.1f : 0.1f);
+    rig_init(&rig, m, q0, 10000u);
+    assert_true(rig_run_until_state(&rig, KS_LINK_STATE_READY, 3000000u));
+    ks_kin k;
+    ks_fk(m, GOAL, &k);
+    ks_pose grasp[2];
+    for (int i = 0; i < 2; i++) {
+        memcpy(grasp[i].p, k.ee[i].p, sizeof grasp[i].p);
+        ks_rot_log(k.ee[i].r, grasp[i].rv);
+    }
+    rig_send_task(&rig, grasp);
+    rig.host_sends_poses = true;
+    rig_run(&rig, 100000u);
+    assert_true(rig.app.task_ok);
+    rig_send_command(&rig, KS_LINK_CMD_START);
+    rig_run(&rig, 20000u);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_RUN);
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    rig_free(&rig);
+    return 0;
+}
+
+static void test_reach(void **state)
+{
+    (void)state;
+    start_rig();
+    rig_run(&rig, 8000000u);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_RUN);
+    print_message("after 8 s: EE errors %g %g, loop %u us, periods %u, late %u\n", (double)rig.ee[0].err_norm,
+                  (double)rig.ee[1].err_norm, rig.app.n.loop_time_us, rig.app.n.periods, rig.app.n.late_plans);
+    for (int i = 0; i < 2; i++) assert_true(rig.ee[i].err_norm < 1e-3f); /* < 1 mm and < 1 mrad at L = 1 m */
+    /* independent of the app's telemetry: the drives' own positions put the EEs on the grasp poses */
+    const ks_model *m = ks_robot_find("dual_arm_13");
+    float q[13];
+    for (int j = 0; j < 13; j++) q[j] = ks_from_counts(ks_drive_position(&rig.drive[j]), 0);
+    ks_kin want, got;
+    ks_fk(m, GOAL, &want);
+    ks_fk(m, q, &got);
+    for (int i = 0; i < 2; i++) {
+        float dp[3], rel[9], rv[3];
+        for (int k = 0; k < 3; k++) dp[k] = got.ee[i].p[k] - want.ee[i].p[k];
+        ks_rot_mul_bt(got.ee[i].r, want.ee[i].r, rel);
+        ks_rot_log(rel, rv);
+        assert_true(ks_norm(dp, 3) < 1e-3f);
+        assert_true(ks_norm(rv, 3) < 1e-3f);
+    }
+}
+
+/* last RPDO target sent to node since log index from */
+static int rpdo_targets_constant(unsigned from, uint8_t node)
+{
+    int32_t first = 0;
+    int seen = 0;
+    for (unsigned k = from; k < rig.n_log; k++) {
+        ks_pdo p;
+        uint8_t n;
+        if (ks_dec_pdo(&rig.log[k].f, KS_ID_RPDO1, &n, &p) != 0 || n != node) continue;
+        if (seen++ == 0) first = p.position;
+        else if (p.position != first) return 0;
+    }
+    return seen > 0;
+}
+
+static void test_silent_drive(void **state)
+{
+    (void)state;
+    start_rig();
+    rig_run(&rig, 1000000u);
+    uint32_t p0 = rig.app.n.periods;
+    ks_drive_set_silence(&rig.drive[4], 1);
+    while (rig.app.state == KS_LINK_STATE_RUN && rig.app.n.periods < p0 + 10) rig_run(&rig, 1000u);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_HOLD);
+    assert_true(rig.app.n.periods - p0 <= 3);
+    assert_int_equal(rig.app.reason, KS_LINK_REASON_DRIVE_SILENT);
+    assert_int_equal(rig.app.fault_node, 5);
+    assert_int_equal(rig.last_fault.reason, KS_LINK_REASON_DRIVE_SILENT);
+    unsigned from = rig.n_log;
+    rig_run(&rig, 500000u);
+    assert_true(rpdo_targets_constant(from, 5)); /* no command moves it afterwards */
+    rig_send_command(&rig, KS_LINK_CMD_START);   /* refused while the drive is silent */
+    rig_run(&rig, 50000u);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_HOLD);
+    ks_drive_restore(&rig.drive[4], rig.now_us);
+    rig_run(&rig, 100000u);
+    rig_send_command(&rig, KS_LINK_CMD_START);
+    rig_run(&rig, 50000u);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_RUN);
+}
+
+/* A foreign NMT stop: the drive stops its PDOs and reports "stopped" in its heartbeat. */
+static void test_nmt_stopped(void **state)
+{
+    (void)state;
+    start_rig();
+    ks_can_frame f;
+    ks_enc_nmt(&f, KS_NMT_STOP, 7);
+    rig_send_raw(&rig, &f);
+    rig_run(&rig, 100000u);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_HOLD);
+    assert_int_equal(rig.app.fault_node, 7);
+    assert_true(rig.app.reason == KS_LINK_REASON_DRIVE_FAULT || rig.app.reason == KS_LINK_REASON_DRIVE_SILENT);
+}
+
+/* Heartbeats stop while the PDOs go on (a foreign SDO sets the drive's 0x1017 to 0). */
+static void test_heartbeat_lost(void **state)
+{
+    (void)state;
+    start_rig();
+    ks_sdo s = {0x2B, 0x1017, 0, 0};
+    ks_can_frame f;
+    ks_enc_sdo(&f, KS_ID_SDO_RX, 9, &s);
+    rig_send_raw(&rig, &f);
+    rig_run(&rig, 240000u); /* the last heartbeat came at most 100 ms before: 350 ms timeout not yet passed */
+    assert_int_equal(rig.app.state, KS_LINK_STATE_RUN);
+    rig_run(&rig, 130000u);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_HOLD);
+    assert_int_equal(rig.app.reason, KS_LINK_REASON_HEARTBEAT_LOST);
+    assert_int_equal(rig.app.fault_node, 9);
+}
+
+static void test_emcy_and_fault_reset(void **state)
+{
+    (void)state;
+    start_rig();
+    ks_drive_inject_emcy(&rig.drive[2], 0x2310, 1, rig.now_us);
+    rig_run(&rig, 50000u);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_HOLD);
+    assert_int_equal(rig.app.fault_node, 3);
+    assert_int_equal(rig.app.emcy_code, 0x2310);
+    assert_int_equal(rig.last_fault.emcy_code, 0x2310);
+    rig_send_command(&rig, KS_LINK_CMD_FAULT_RESET);
+    rig_run(&rig, 200000u);
+    assert_int_equal(ks_co_drive_state(&rig.app.co, 2), KS_402_OPERATION_ENABLED);
+    rig_send_command(&rig, KS_LINK_CMD_START);
+    rig_run(&rig, 50000u);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_RUN);
+}
+
+static void test_stale_target(void **state)
+{
+    (void)state;
+    start_rig();
+    rig.host_sends_poses = false;
+    rig_run(&rig, 300000u);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_HOLD);
+    assert_int_equal(rig.app.reason, KS_LINK_REASON_TARGET_STALE);
+    rig.host_sends_poses = true;
+    rig_run(&rig, 100000u);
+    rig_send_command(&rig, KS_LINK_CMD_START);
+    rig_run(&rig, 50000u);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_RUN);
+}
+
+static void test_malformed_burst(void **state)
+{
+    (void)state;
+    start_rig();
+    srand(5);
+    uint32_t malformed0 = rig.app.n.rx_malformed, unknown0 = rig.app.n.rx_unknown;
+    uint32_t dropped0 = ks_link_rx_dropped(&rig.app.rx);
+    for (int k = 0; k < 300; k++) {
+        ks_can_frame f;
+        memset(&f, 0, sizeof f);
+        switch (k % 3) {
+        case 0: f.id = KS_ID_TPDO1 + 1u + (uint32_t)(k % 13); f.dlc = 3; break;  /* wrong length */
+        case 1: f.id = 0x6F0u + (uint32_t)(k % 15); f.dlc = 8; break;             /* unknown id */
+        default: f.id = KS_ID_LINK_POSE_Z; f.dlc = 8; f.data[0] = (uint8_t)k; break; /* a pose part out of order */
+        }
+        rig_send_raw(&rig, &f);
+        if (k % 30 == 0) rig_run(&rig, 2000u);
+    }
+    rig_run(&rig, 200000u);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_RUN);
+    assert_true(rig.app.n.rx_malformed - malformed0 >= 100);
+    assert_true(rig.app.n.rx_unknown - unknown0 >= 100);
+    assert_true(ks_link_rx_dropped(&rig.app.rx) - dropped0 >= 100);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test_teardown(test_reach, teardown),
+        cmocka_unit_test_teardown(test_silent_drive, teardown),
+        cmocka_unit_test_teardown(test_nmt_stopped, teardown),
+        cmocka_unit_test_teardown(test_heartbeat_lost, teardown),
+        cmocka_unit_test_teardown(test_emcy_and_fault_reset, teardown),
+        cmocka_unit_test_teardown(test_stale_target, teardown),
+        cmocka_unit_test_teardown(test_malformed_burst, teardown),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
