@@ -15,7 +15,7 @@ VFLAGS_san := -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno
 VARIANTS := rel san
 
 DEPS_STAMP := $(BUILD)/.deps.stamp
-$(DEPS_STAMP): tools/deps/install.sh tools/deps/debian-packages.txt
+$(DEPS_STAMP): tools/deps/install.sh tools/deps/debian-packages.txt tools/deps/python-requirements.txt tools/hil/fetch-kernel.sh
 	tools/deps/install.sh
 	@mkdir -p $(@D) && touch $@
 
@@ -33,14 +33,15 @@ $(foreach v,$(VARIANTS),$(eval $(call variant_rules,$(v))))
 objs = $(patsubst %.cpp,$(BUILD)/$(1)/%.o,$(patsubst %.c,$(BUILD)/$(1)/%.o,$(2)))
 
 include firmware/core/core.mk
+include tools/urdfgen/urdfgen.mk
+include firmware/robots/robots.mk
 include firmware/bus/bus.mk
 include firmware/canopen/canopen.mk
 include firmware/link/link.mk
 include firmware/app/app.mk
 include firmware/port/posix/posix.mk
-include tools/urdfgen/urdfgen.mk
-include firmware/robots/robots.mk
 include tools/sim/sim.mk
+include tools/linksend/linksend.mk
 include tools/kdlref/kdlref.mk
 include tools/bench/bench.mk
 include tools/jointsim/jointsim.mk

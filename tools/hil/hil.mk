@@ -1,1 +1,22 @@
-# tools/hil: (being written)
+# tools/hil: the rig (docs/rig.md). Scenarios tests/hil/NAME.sh run in one QEMU guest (TCG,
+# booted by virtme-ng from Debian's kernel), each on a fresh vcan0 logged by candump.
+#   make hil            every scenario of HIL_SCENARIOS, one boot, into $(BUILD)/hil/
+#   make hil-NAME       one scenario (any tests/hil/NAME.sh), into $(BUILD)/hil/
+#   make hil-kernel     fetch the kernel into the cache (tools/hil/fetch-kernel.sh)
+# A new scenario: write tests/hil/NAME.sh, add NAME to HIL_SCENARIOS (here or `HIL_SCENARIOS +=`
+# in your component's .mk), and the binaries it runs to HIL_DEPS (`HIL_DEPS += $(JOINTSIM)` in
+# your component's .mk; those are all included before this file and before tests/).
+# make test runs them too (tests/hil/test_rig.sh), in the same single boot as the rig's self-tests.
+HIL_SCENARIOS := smoke $(filter-out smoke,$(HIL_SCENARIOS))
+HIL_DEPS +=
+HIL_RUN := tools/hil/run
+
+.PHONY: hil hil-kernel
+hil: $(HIL_DEPS) | $(DEPS_STAMP)
+	$(HIL_RUN) --build $(BUILD) --out $(BUILD)/hil $(HIL_SCENARIOS)
+
+hil-kernel:
+	tools/hil/fetch-kernel.sh
+
+hil-%: $(HIL_DEPS) | $(DEPS_STAMP)
+	$(HIL_RUN) --build $(BUILD) --out $(BUILD)/hil $*

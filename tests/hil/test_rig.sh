@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# The rig for real: ONE guest boot runs every scenario of $HIL_SCENARIOS (make exports it;
+# default smoke) and the rig's self-tests fail_selftest (exits 1) and hang_selftest (outlives its
+# 3 s limit) as expected failures, into $BUILD/hil/. Checks the exit status and summary.json:
+# every scenario passed, smoke's frames all seen, the self-tests failed for their own reasons.
+# (That a failing scenario makes tools/hil/run exit 1 is checked by test_runner.sh.)
+set -u
+cd "$(dirname "$0")/../.." || exit 1
+build=${BUILD:-build}
+scenarios=${HIL_SCENARIOS:-smoke}
+out=$build/hil
+
+# shellcheck disable=SC2086  # the scenario list is words
+tools/hil/run --build "$build" --out "$out" $scenarios \
+  --expect-fail fail_selftest --expect-fail hang_selftest
+rc=$?
+
+/usr/bin/python3 - "$out" "$rc" $scenarios <<'PY'
+import json, os, sys
+out, rc, names = sys.argv[1], int(sys.argv[2]), sys.argv[3:]
+fails, passed = [], 0
+def check(ok, what):
+    global passed
+    print(("ok  " if ok else "FAIL") + " " + what)
+    if ok:
+        passed += 1
+    else:
+        fails.append(what)
+
+d = json.load(open(os.path.join(out, "summary.json")))
+s = {x["scenario"]: x for x in d["scenarios"]}
+check(rc == 0, f"tools/hil/run exit status 0 (got {rc})")
+check(d["guest"] == "ok", f"guest ran to the end ({d['guest']})")
+check(d["result"] == "pass", "summary.json result pass")
+for n in names:
+    check(s[n]["result"] == "pass", f"scenario {n} passed ({s[n]['reason']})")
+    check(os.path.isfile(os.path.join(out, n, "summary.json")), f"{out}/{n}/summary.json written")
+    check(os.path.isfile(os.path.join(out, n, "candump.log")), f"{out}/{n}/candump.log written")
+if "smoke" in names:
+    r = s["smoke"]["results"]
+    check(r.get("frames_sent") == 21 and r.get("frames_seen") == 21, f"smoke: 21 frames sent and seen ({r})")
+    check(r.get("cansend_frame_seen") is True and r.get("lcm_route") is True, "smoke: cansend frame seen, LCM route on lo")
+    with open(os.path.join(out, "smoke", "candump.log")) as f:
+        check(sum(1 for line in f if "#" in line) == 21, "smoke: candump.log holds the 21 frames")
+f = s["fail_selftest"]
+check(f["result"] == "fail" and f["exit_status"] == 1 and f["as_expected"], "fail_selftest failed with exit status 1")
+check((f["reason"] or "").startswith("deliberate failure"), f"fail_selftest reason is its own ({f['reason']})")
+check(f["results"].get("frames_sent") == 1, "fail_selftest results.json read")
+h = s["hang_selftest"]
+check(h["result"] == "fail" and h["reason"] == "scenario timed out after 3 s", f"hang_selftest timed out ({h['reason']})")
+print(f"boot {d['boot_s']} s, total {d['total_s']} s")
+print(f"test_rig: {passed} passed, {len(fails)} failed")
+sys.exit(1 if fails else 0)
+PY

@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# Runs INSIDE the rig's QEMU guest (started by tools/hil/run, never by hand).
+#
+#   guest.sh OUT REPO BUILD NAME:TIMEOUT_S...
+#
+# Sets up CAN and the LCM route once, then runs each scenario
+# tests/hil/NAME.sh on a fresh vcan0 with candump logging it. Everything the
+# host needs goes into OUT (the --rwdir shared with the host): per scenario
+# OUT/NAME/{candump.log,scenario.log,status} plus whatever the scenario writes.
+# The console only carries "hil:" progress lines, which the host parses:
+#   hil: guest up
+#   hil: setup failed: WHY
+#   hil: begin N/M NAME
+#   hil: end NAME rc=R [timed out]
+set -u
+out=$1 repo=$2 build=$3; shift 3
+total=$#
+say() { echo "hil: $*"; }
+ms() { echo $(( $(date +%s%N) / 1000000 )); }   # guest clock, milliseconds
+
+say "guest up"
+exec </dev/null
+
+# --- once per boot: CAN modules, the LCM multicast route on lo -------------
+setup_log=$out/guest-setup.log
+setup() {
+  modprobe -a vcan can-raw slcan can-gw || return 1
+  ip link set lo multicast on || return 1
+  ip route add 224.0.0.0/4 dev lo || return 1
+  ip route show dev lo
+}
+if ! setup >"$setup_log" 2>&1; then
+  say "setup failed: $(tail -n1 "$setup_log")"
+  exit 3
+fi
+
+# A fresh vcan0 per scenario, so no state (queues, filters, receivers) leaks.
+fresh_vcan() {
+  ip link del vcan0 2>/dev/null
+  ip link add vcan0 type vcan && ip link set up vcan0
+}
+
+# Waits until candump's raw socket is bound to vcan0 (up to 5 s), so that no
+# frame the scenario sends first is missed.
+wait_candump_bound() {
+  local i
+  for i in $(seq 50); do
+    grep -qs ' vcan0 ' /proc/net/can/rcvlist_all && return 0
+    sleep 0.1
+  done
+  return 1
+}
+
+n=0 failed=0
+for spec in "$@"; do
+  name=${spec%:*} limit=${spec##*:}
+  n=$((n + 1))
+  dir=$out/$name
+  mkdir -p "$dir"
+  say "begin $n/$total $name"
+  start=$(ms)
+  rc=0 timed_out=0 note=""
+
+  if ! fresh_vcan >"$dir/rig.log" 2>&1; then
+    rc=90 note="could not create vcan0"
+  else
+    stdbuf -oL candump -L vcan0 >"$dir/candump.log" 2>"$dir/candump.err" &
+    dump=$!
+    wait_candump_bound || note="candump not bound to vcan0 after 5 s"
+
+    # The scenario runs in its own process group (timeout makes itself the
+    # group leader), so everything it started can be ended afterwards.
+    (cd "$repo" && exec env OUT="$dir" CAN=vcan0 REPO="$repo" BUILD="$build" \
+        HIL_SCENARIO="$name" HIL_TIMEOUT="$limit" \
+        timeout -k 5 "$limit" bash "$repo/tests/hil/$name.sh") \
+      >"$dir/scenario.log" 2>&1 &
+    pid=$!
+    wait $pid; rc=$?
+    elapsed=$(( $(ms) - start ))
+    if { [ $rc -eq 124 ] || [ $rc -eq 137 ]; } && [ $elapsed -ge $((limit * 1000)) ]; then
+      timed_out=1
+    fi
+    # Whatever the scenario left running: TERM, then KILL.
+    kill -TERM -- -$pid 2>/dev/null && sleep 0.5
+    kill -KILL -- -$pid 2>/dev/null
+    kill -TERM $dump 2>/dev/null; wait $dump 2>/dev/null
+    [ -s "$dir/candump.err" ] || rm -f "$dir/candump.err"
+  fi
+
+  duration_ms=$(( $(ms) - start ))
+  {
+    echo "exit_status=$rc"
+    echo "timed_out=$timed_out"
+    echo "timeout_s=$limit"
+    echo "guest_duration_ms=$duration_ms"
+    echo "note=$note"
+  } >"$dir/status"
+  [ $rc -eq 0 ] || failed=$((failed + 1))
+  say "end $name rc=$rc$([ $timed_out -eq 1 ] && echo " timed out")"
+done
+sync
+[ $failed -eq 0 ]
