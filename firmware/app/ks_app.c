@@ -72,7 +72,7 @@ static void take_feedback(ks_app *a)
     }
 }
 
-static void hold_here(ks_app *a)
+void ks_app_hold_here(ks_app *a)
 {
     for (int j = 0; j < a->cfg.model->n_joints; j++) a->hold[j] = a->co.drive[j].position;
 }
@@ -129,7 +129,7 @@ static void plan(ks_app *a)
             send = false;
             break;
         }
-        hold_here(a);
+        ks_app_hold_here(a);
         if (cause == KS_LINK_REASON_NONE && all_enabled(a)) {
             ks_planner_reset(&a->pl, a->theta);
             ks_app_enter(a, KS_LINK_STATE_READY);
@@ -247,10 +247,10 @@ uint32_t ks_app_next_wakeup(const ks_app *a, uint32_t now_us)
 
 void ks_app_shutdown(ks_app *a, uint32_t now_us)
 {
-    (void)now_us;
     if (a->co.cfg == KS_CO_CFG_DONE) {
-        hold_here(a);
+        ks_app_hold_here(a);
         ks_co_send_rpdo(&a->co, a->hold, false, false);
+        ks_co_sync(&a->co, now_us); /* RPDO1 is synchronous: the drives apply it at this SYNC */
     }
     ks_co_nmt(&a->co, KS_NMT_PREOP, 0);
 }

@@ -76,6 +76,23 @@ static int start(ks_app *a)
     return 0;
 }
 
+/* FAULT_RESET: clears EMCYs and silence counts, resets drive faults, holds where the drives are (a
+ * re-enabled drive must not jump to an old target); a drive that rebooted or left Operational, or a
+ * failed configuration, is configured again (CONFIGURE -> ENABLE -> READY). */
+static int fault_reset(ks_app *a)
+{
+    if (a->co.n_drives == 0) return -1; /* the configuration itself was refused at start: nothing to redo */
+    ks_co_clear_emcy(&a->co);
+    memset(a->missing, 0, sizeof a->missing);
+    a->fault_reset = true;
+    if (a->state >= KS_LINK_STATE_ENABLE) ks_app_hold_here(a);
+    int j;
+    bool rebooted = ks_co_first_fault(&a->co, &j) == KS_CO_FAULT_NOT_OPERATIONAL;
+    if (a->state == KS_LINK_STATE_FAULT || (rebooted && a->state != KS_LINK_STATE_RUN))
+        ks_app_enter(a, KS_LINK_STATE_CONFIGURE);
+    return 0;
+}
+
 static int set_param(ks_app *a, const ks_link_command *c)
 {
     ks_params p = a->pl.params;
@@ -108,13 +125,7 @@ void ks_app_command(ks_app *a, const ks_can_frame *f)
             rc = a->state == KS_LINK_STATE_RUN ? 0 : -1;
             if (rc == 0) ks_app_hold(a, KS_LINK_REASON_COMMAND, 0, 0);
             break;
-        case KS_LINK_CMD_FAULT_RESET:
-            ks_co_clear_emcy(&a->co);
-            memset(a->missing, 0, sizeof a->missing);
-            a->fault_reset = true;
-            if (a->state == KS_LINK_STATE_FAULT) ks_app_enter(a, KS_LINK_STATE_CONFIGURE);
-            rc = 0;
-            break;
+        case KS_LINK_CMD_FAULT_RESET: rc = fault_reset(a); break;
         case KS_LINK_CMD_SET_MODE:
             p.method = c.method ? KS_METHOD_SUBBASE : KS_METHOD_TRADITIONAL;
             p.network = c.network != 0;

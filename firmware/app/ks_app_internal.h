@@ -10,6 +10,9 @@ void ks_app_hold(ks_app *a, uint8_t reason, uint8_t node, uint16_t emcy_code);
 /* Enters a state, resetting what the state starts from. */
 void ks_app_enter(ks_app *a, uint8_t state);
 
+/* Commands every drive to stay where it last said it is. */
+void ks_app_hold_here(ks_app *a);
+
 /* Handles a LINK_COMMAND frame. */
 void ks_app_command(ks_app *a, const ks_can_frame *f);
 

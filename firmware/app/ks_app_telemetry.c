@@ -17,7 +17,8 @@ void ks_app_telemetry(ks_app *a)
     if (a->state == KS_LINK_STATE_RUN || a->state == KS_LINK_STATE_HOLD) {
         const ks_report *r = &a->pl.report;
         for (uint8_t i = 0; i < a->cfg.model->n_ees; i++) {
-            ks_link_ee e = {i, r->winner[i], r->gain[i], r->err_norm[i]};
+            float gain = r->gain[i] > KS_LINK_GAIN_MAX ? KS_LINK_GAIN_MAX : r->gain[i]; /* saturated, not dropped */
+            ks_link_ee e = {i, r->winner[i], gain, r->err_norm[i]};
             send(a, ks_link_enc_ee(&f, &e), &f);
         }
     }

@@ -15,8 +15,8 @@ int ks_co_send(ks_canopen *co, const ks_can_frame *f)
 int ks_co_init(ks_canopen *co, const ks_can_tx *tx, uint8_t n_drives, const ks_co_config *cfg)
 {
     memset(co, 0, sizeof *co);
+    co->tx = *tx; /* even when refused: NMT on shutdown must not call a NULL sender */
     if (n_drives == 0 || n_drives > KS_BUS_MAX_NODE || ks_co_config_check(cfg) != 0) return -1;
-    co->tx = *tx;
     co->conf = *cfg;
     co->n_drives = n_drives;
     ks_sdo_init(&co->sdo, tx, cfg->sdo_timeout_us, cfg->sdo_retries);

@@ -38,11 +38,13 @@ static const entry table[KS_CO_CFG_WRITES] = {
 
 int ks_co_period_code(uint32_t period_us, uint8_t *value, int8_t *index)
 {
-    uint32_t unit = 1000u;
-    for (int8_t e = -3; e >= -6; e--, unit /= 10u) {
+    static const int8_t order[] = {-3, -4, -5, -6, -2, -1, 0}; /* ms first; 0.256 s and longer last */
+    for (unsigned k = 0; k < sizeof order; k++) {
+        uint32_t unit = 1u;
+        for (int8_t e = -6; e < order[k]; e++) unit *= 10u;
         if (period_us % unit == 0u && period_us / unit >= 1u && period_us / unit <= 255u) {
             *value = (uint8_t)(period_us / unit);
-            *index = e;
+            *index = order[k];
             return 0;
         }
     }

@@ -30,7 +30,7 @@ typedef struct {
 /* 0 if cfg is usable (positive times, timeout above the heartbeat, representable period), else -1. */
 int ks_co_config_check(const ks_co_config *cfg);
 
-/* 0x60C2 encoding of period_us: value (sub 1) * 10^index (sub 2) s, index -3 preferred, then -4, -5, -6; -1 if none fits. */
+/* 0x60C2 encoding of period_us: value (sub 1) * 10^index (sub 2) s, index -3 preferred, then -4, -5, -6, -2, -1, 0; -1 if none fits. */
 int ks_co_period_code(uint32_t period_us, uint8_t *value, int8_t *index);
 
 /* Write number step (0 .. KS_CO_CFG_WRITES - 1) of drive `node` under cfg; -1 past the end or bad cfg. */

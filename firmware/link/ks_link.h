@@ -27,6 +27,7 @@ extern "C" {
 #define KS_LINK_POS_SCALE 1000000 /* LINK_POSE_* position: int32 raw per m (LSB 1e-6 m) */
 #define KS_LINK_ROT_SCALE 10000   /* LINK_POSE_* rotation-vector component: int16 raw per rad (LSB 1e-4 rad) */
 #define KS_LINK_GAIN_SCALE 100000 /* FW_EE GainExcess = gain - 1: uint16 raw per unit (LSB 1e-5), gain 1 .. 1.65535 */
+#define KS_LINK_GAIN_MAX 1.65535f /* the largest gain FW_EE carries */
 
 /* LINK_COMMAND.Command */
 enum {

@@ -166,6 +166,67 @@ static void test_emcy_and_fault_reset(void **state)
     assert_int_equal(rig.app.state, KS_LINK_STATE_RUN);
 }
 
+/* A drive that reboots (NMT reset node from elsewhere): HOLD; a fault reset configures the drives
+ * again, and start runs once more. */
+static void test_drive_reboot(void **state)
+{
+    (void)state;
+    start_rig();
+    ks_can_frame f;
+    ks_enc_nmt(&f, KS_NMT_RESET_NODE, 4);
+    rig_send_raw(&rig, &f);
+    rig_run(&rig, 100000u);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_HOLD);
+    assert_int_equal(rig.app.fault_node, 4);
+    rig_send_command(&rig, KS_LINK_CMD_START);
+    rig_run(&rig, 50000u);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_HOLD); /* refused: the drive is not configured */
+    rig_send_command(&rig, KS_LINK_CMD_FAULT_RESET);
+    assert_true(rig_run_until_state(&rig, KS_LINK_STATE_READY, 3000000u));
+    rig_send_command(&rig, KS_LINK_CMD_START);
+    rig_run(&rig, 50000u);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_RUN);
+}
+
+/* After a drive fault the drive is re-enabled where it is, not at an older target. */
+static void test_fault_reset_holds_measured(void **state)
+{
+    (void)state;
+    start_rig();
+    rig_run(&rig, 300000u); /* moving: the drive lags its command */
+    ks_drive_inject_fault(&rig.drive[6], rig.now_us);
+    rig_run(&rig, 50000u);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_HOLD);
+    int32_t at = ks_drive_position(&rig.drive[6]); /* stopped there by its fault reaction */
+    unsigned from = rig.n_log;
+    rig_send_command(&rig, KS_LINK_CMD_FAULT_RESET);
+    rig_run(&rig, 200000u);
+    assert_int_equal(ks_co_drive_state(&rig.app.co, 6), KS_402_OPERATION_ENABLED);
+    assert_int_equal(ks_drive_position(&rig.drive[6]), at);
+    for (unsigned k = from; k < rig.n_log; k++) {
+        ks_pdo p;
+        uint8_t n;
+        if (ks_dec_pdo(&rig.log[k].f, KS_ID_RPDO1, &n, &p) == 0 && n == 7) {
+            if (abs(p.position - at) > 0) print_message("RPDO to node 7: %d counts from where it is\n", p.position - at);
+            assert_int_equal(p.position, at);
+        }
+    }
+}
+
+/* Shutdown leaves every drive out of Operation Enabled and out of NMT Operational. */
+static void test_shutdown_safe(void **state)
+{
+    (void)state;
+    start_rig();
+    rig_run(&rig, 200000u);
+    ks_app_shutdown(&rig.app, rig.now_us);
+    rig_run(&rig, 1000u);
+    for (int j = 0; j < 13; j++) {
+        assert_true(rig.drive[j].state != KS_DS_OPERATION_ENABLED);
+        assert_int_equal(rig.drive[j].nmt, KS_NMT_STATE_PREOP);
+    }
+}
+
 static void test_stale_target(void **state)
 {
     (void)state;
@@ -214,6 +275,9 @@ int main(void)
         cmocka_unit_test_teardown(test_nmt_stopped, teardown),
         cmocka_unit_test_teardown(test_heartbeat_lost, teardown),
         cmocka_unit_test_teardown(test_emcy_and_fault_reset, teardown),
+        cmocka_unit_test_teardown(test_drive_reboot, teardown),
+        cmocka_unit_test_teardown(test_fault_reset_holds_measured, teardown),
+        cmocka_unit_test_teardown(test_shutdown_safe, teardown),
         cmocka_unit_test_teardown(test_stale_target, teardown),
         cmocka_unit_test_teardown(test_malformed_burst, teardown),
     };

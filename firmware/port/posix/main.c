@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "ks_app.h"
+#include "ks_co_cfg.h"
 #include "ks_robots.h"
 #include "socketcan.h"
 
@@ -75,6 +76,14 @@ static int parse_args(int argc, char **argv, const char **can, const ks_model **
                 fprintf(stderr, "kinsync-fw: --rate takes a whole number of Hz from 1 to 1000, not '%s'\n", v);
                 return -1;
             }
+            uint8_t pv;
+            int8_t pe;
+            if (1000000u % r != 0 || ks_co_period_code((uint32_t)(1000000u / r), &pv, &pe) != 0) {
+                fprintf(stderr, "kinsync-fw: --rate %lu: the drives' interpolation period (0x60C2) cannot be %.1f us;"
+                        " it must be a whole number of us of the form 1..255 x 10^e s (e.g. --rate 50, 100, 125, 200,"
+                        " 250, 500, 1000)\n", r, 1e6 / (double)r);
+                return -1;
+            }
             *rate = (unsigned)r;
         } else {
             fprintf(stderr, "kinsync-fw: unknown option '%s' (see --help)\n", opt);
@@ -116,6 +125,7 @@ int main(int argc, char **argv)
     ks_app_init(&app, &cfg, &tx, (uint32_t)now);
     fprintf(stderr, "kinsync-fw: %s on %s at %u Hz\n", model->name, can, rate);
 
+    int status = 0; /* 1: the bus failed under the loop */
     while (!stop_requested) {
         /* sleep until the next period start or the app's next deadline, waking for frames */
         uint64_t wake = next, due = now + ks_app_next_wakeup(&app, (uint32_t)now);
@@ -125,6 +135,7 @@ int main(int argc, char **argv)
         struct pollfd pfd = {fd, POLLIN, 0};
         if (ppoll(&pfd, 1, &ts, NULL) < 0 && errno != EINTR) {
             fprintf(stderr, "kinsync-fw: poll on %s failed: %s\n", can, strerror(errno));
+            status = 1;
             break;
         }
         ks_can_frame f;
@@ -132,6 +143,7 @@ int main(int argc, char **argv)
         while ((r = ks_socketcan_recv(fd, &f)) == 1) ks_app_on_frame(&app, &f, (uint32_t)mono_us());
         if (r < 0) {
             fprintf(stderr, "kinsync-fw: reading %s failed: %s (interface down?)\n", can, strerror(errno));
+            status = 1;
             break;
         }
         now = mono_us();
@@ -151,5 +163,5 @@ int main(int argc, char **argv)
     fprintf(stderr, "kinsync-fw: stopping: drives to a safe state\n");
     ks_app_shutdown(&app, (uint32_t)mono_us());
     close(fd);
-    return 0;
+    return status;
 }
