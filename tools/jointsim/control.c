@@ -53,7 +53,7 @@ static int parse_node(const char *s, uint8_t *node, char *err, size_t len)
     char *end;
     errno = 0;
     long v = strtol(s, &end, 10);
-    if (errno != 0 || end == s || *end != '\0' || v < 0 || v > KS_BUS_MAX_NODE) {
+    if (errno != 0 || end == s || *end != '\0' || v < 1 || v > KS_BUS_MAX_NODE) { /* 0 is not "all" */
         fail(err, len, "node '%s' is not 1..%d or all", s, KS_BUS_MAX_NODE);
         return -1;
     }

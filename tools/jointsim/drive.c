@@ -76,7 +76,7 @@ static void send_emcy(ks_drive *d, uint16_t code, uint8_t reg)
     emit(d, &f);
 }
 
-/* error register (0x1001) bits of an EMCY error code: generic + the code's class */
+/* error register (0x1001) bits of an EMCY error code (CiA 301): generic + the code's class */
 static uint8_t error_register_of(uint16_t code)
 {
     if (code == 0) return 0;
@@ -85,8 +85,12 @@ static uint8_t error_register_of(uint16_t code)
     case 0x2: reg |= 0x02; break; /* current */
     case 0x3: reg |= 0x04; break; /* voltage */
     case 0x4: reg |= 0x08; break; /* temperature */
-    case 0x8: reg |= 0x10; break; /* communication */
-    case 0xF: reg |= 0x80; break; /* manufacturer specific */
+    case 0x8:                     /* monitoring: only 81xx communication and 82xx protocol errors */
+        if ((code >> 8) == 0x81 || (code >> 8) == 0x82) reg |= 0x10;
+        break;
+    case 0xF:                     /* FFxx device specific; F0xx (additional functions) is not */
+        if ((code >> 8) == 0xFF) reg |= 0x80;
+        break;
     default: break;
     }
     return reg;
@@ -236,7 +240,7 @@ static void on_nmt(ks_drive *d, const ks_can_frame *f)
         d->stats.rx_ignored++;
         return;
     }
-    if (node != 0 && node != d->cfg.node) return;
+    if (node != 0 && node != d->cfg.node) return; /* for_this_drive already left those out */
     if (cmd != KS_NMT_START && cmd != KS_NMT_STOP && cmd != KS_NMT_PREOP && cmd != KS_NMT_RESET_NODE &&
         cmd != KS_NMT_RESET_COMM) {
         d->stats.rx_ignored++;
@@ -669,16 +673,17 @@ void ks_drive_init(ks_drive *d, const ks_drive_config *c, ks_can_tx tx, uint32_t
     boot(d);
 }
 
-static int for_this_drive(const ks_drive *d, uint32_t id)
+/* NMT (unless a well-formed command for another node), SYNC, its SDO request and RPDO1 */
+static int for_this_drive(const ks_drive *d, const ks_can_frame *f)
 {
-    return id == KS_ID_NMT || id == KS_ID_SYNC || id == KS_ID_SDO_RX + d->cfg.node ||
-           id == KS_ID_RPDO1 + d->cfg.node;
+    if (f->id == KS_ID_NMT) return f->dlc != 2 || f->data[1] == 0 || f->data[1] == d->cfg.node;
+    return f->id == KS_ID_SYNC || f->id == KS_ID_SDO_RX + d->cfg.node || f->id == KS_ID_RPDO1 + d->cfg.node;
 }
 
 void ks_drive_on_frame(ks_drive *d, const ks_can_frame *f, uint32_t now_us)
 {
     ks_drive_advance(d, now_us);
-    if (!for_this_drive(d, f->id)) return;
+    if (!for_this_drive(d, f)) return;
     if (d->silenced) {
         d->stats.rx_silenced++;
         return;

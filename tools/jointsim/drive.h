@@ -147,7 +147,8 @@ void ks_drive_config_joint(ks_drive_config *c, const ks_model *m, int joint, dou
 void ks_drive_init(ks_drive *d, const ks_drive_config *c, ks_can_tx tx, uint32_t now_us);
 
 /* Advances the drive to now_us (dynamics, automatic 402 transitions, heartbeat), then handles f:
- * NMT, SYNC, and its own SDO request and RPDO1; every other frame is ignored. */
+ * NMT (broadcast, to its node, or malformed), SYNC, and its own SDO request and RPDO1. Every other frame,
+ * a well-formed NMT command to another node too, is not the drive's: no counter changes. */
 void ks_drive_on_frame(ks_drive *d, const ks_can_frame *f, uint32_t now_us);
 
 /* Advances the drive to now_us: CSP following, quick stop / fault reaction completion, heartbeats due.

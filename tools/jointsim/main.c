@@ -103,20 +103,13 @@ static void logf_(const char *fmt, ...)
     fflush(log_fp);
 }
 
-static void usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2), noreturn));
-static void usage_error(const char *fmt, ...)
-{
-    fprintf(stderr, PROG ": error: ");
-    va_list ap;
-    va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
-    va_end(ap);
-    fprintf(stderr, "\n(" PROG " --help lists the options)\n");
-    exit(2);
-}
+#define EXIT_RUNTIME 1 /* no CAN, no interface, a file that cannot be opened */
+#define EXIT_USAGE 2   /* bad option */
 
-static void runtime_error(const char *fmt, ...) __attribute__((format(printf, 1, 2), noreturn));
-static void runtime_error(const char *fmt, ...)
+/* Prints "kinsync-jointsim: error: MESSAGE" on stderr and exits with status; a usage error also points to
+ * --help. */
+static void die(int status, const char *fmt, ...) __attribute__((format(printf, 2, 3), noreturn));
+static void die(int status, const char *fmt, ...)
 {
     fprintf(stderr, PROG ": error: ");
     va_list ap;
@@ -124,7 +117,8 @@ static void runtime_error(const char *fmt, ...)
     vfprintf(stderr, fmt, ap);
     va_end(ap);
     fputc('\n', stderr);
-    exit(1);
+    if (status == EXIT_USAGE) fprintf(stderr, "(" PROG " --help lists the options)\n");
+    exit(status);
 }
 
 /* ---- CAN ---------------------------------------------------------------------------------------- */
@@ -145,27 +139,30 @@ static int open_can(const char *ifname)
     int fd = socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
     if (fd < 0) {
         if (errno == EAFNOSUPPORT || errno == EPROTONOSUPPORT)
-            runtime_error("cannot open a CAN socket for '%s' (%s): this kernel has no CAN support: run inside the rig "
-                          "(make hil)", ifname, strerror(errno));
-        runtime_error("cannot open a CAN socket for '%s': %s (are the can and can-raw modules loadable?)", ifname,
-                      strerror(errno));
+            die(EXIT_RUNTIME,
+                "cannot open a CAN socket for '%s' (%s): this kernel has no CAN support: run inside the rig (make hil)",
+                ifname, strerror(errno));
+        die(EXIT_RUNTIME, "cannot open a CAN socket for '%s': %s (are the can and can-raw modules loadable?)", ifname,
+            strerror(errno));
     }
-    if (strlen(ifname) >= IFNAMSIZ) runtime_error("interface name '%s' is longer than %d characters", ifname, IFNAMSIZ - 1);
+    if (strlen(ifname) >= IFNAMSIZ)
+        die(EXIT_RUNTIME, "interface name '%s' is longer than %d characters", ifname, IFNAMSIZ - 1);
     unsigned idx = if_nametoindex(ifname);
     if (idx == 0)
-        runtime_error("no CAN interface '%s' (create a virtual one: ip link add dev %s type vcan && ip link set up %s)",
-                      ifname, ifname, ifname);
+        die(EXIT_RUNTIME,
+            "no CAN interface '%s' (create a virtual one: ip link add dev %s type vcan && ip link set up %s)", ifname,
+            ifname, ifname);
     struct ifreq ifr;
     memset(&ifr, 0, sizeof ifr);
     memcpy(ifr.ifr_name, ifname, strlen(ifname));
     if (ioctl(fd, SIOCGIFFLAGS, &ifr) == 0 && !(ifr.ifr_flags & IFF_UP))
-        runtime_error("CAN interface '%s' is down (ip link set up %s)", ifname, ifname);
+        die(EXIT_RUNTIME, "CAN interface '%s' is down (ip link set up %s)", ifname, ifname);
     struct sockaddr_can addr;
     memset(&addr, 0, sizeof addr);
     addr.can_family = AF_CAN;
     addr.can_ifindex = (int)idx;
     if (bind(fd, (struct sockaddr *)&addr, sizeof addr) != 0)
-        runtime_error("cannot bind to '%s': %s (is it a CAN interface?)", ifname, strerror(errno));
+        die(EXIT_RUNTIME, "cannot bind to '%s': %s (is it a CAN interface?)", ifname, strerror(errno));
     return fd;
 }
 
@@ -189,10 +186,11 @@ static void open_control(control_in *c, const char *path)
     if (path == NULL) return;
     struct stat st;
     if (stat(path, &st) != 0) {
-        if (errno != ENOENT) runtime_error("control '%s': %s", path, strerror(errno));
-        if (mkfifo(path, 0600) != 0) runtime_error("cannot create the control FIFO '%s': %s", path, strerror(errno));
+        if (errno != ENOENT) die(EXIT_RUNTIME, "control '%s': %s", path, strerror(errno));
+        if (mkfifo(path, 0600) != 0)
+            die(EXIT_RUNTIME, "cannot create the control FIFO '%s': %s", path, strerror(errno));
         c->created = 1;
-        if (stat(path, &st) != 0) runtime_error("control '%s': %s", path, strerror(errno));
+        if (stat(path, &st) != 0) die(EXIT_RUNTIME, "control '%s': %s", path, strerror(errno));
     }
     if (S_ISFIFO(st.st_mode)) {
         /* read-write: we hold a writer ourselves, so writers coming and going never make it hang up */
@@ -201,9 +199,9 @@ static void open_control(control_in *c, const char *path)
     } else if (S_ISREG(st.st_mode)) {
         c->fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
     } else {
-        runtime_error("control '%s' is neither a FIFO nor a regular file", path);
+        die(EXIT_RUNTIME, "control '%s' is neither a FIFO nor a regular file", path);
     }
-    if (c->fd < 0) runtime_error("cannot open control '%s': %s", path, strerror(errno));
+    if (c->fd < 0) die(EXIT_RUNTIME, "cannot open control '%s': %s", path, strerror(errno));
 }
 
 typedef struct {
@@ -315,7 +313,7 @@ static long parse_long(const char *opt, const char *s, long lo, long hi)
     errno = 0;
     long v = strtol(s, &end, 0);
     if (errno != 0 || end == s || *end != '\0' || v < lo || v > hi)
-        usage_error("%s '%s' is not an integer in %ld..%ld", opt, s, lo, hi);
+        die(EXIT_USAGE, "%s '%s' is not an integer in %ld..%ld", opt, s, lo, hi);
     return v;
 }
 
@@ -327,11 +325,11 @@ static int parse_start(const char *s, double *q, int max)
         char *end;
         errno = 0;
         double v = strtod(p, &end);
-        if (errno != 0 || end == p || !isfinite(v)) usage_error("--start '%s': '%s' is not a number", s, p);
-        if (n == max) usage_error("--start '%s': more than %d values", s, max);
+        if (errno != 0 || end == p || !isfinite(v)) die(EXIT_USAGE, "--start '%s': '%s' is not a number", s, p);
+        if (n == max) die(EXIT_USAGE, "--start '%s': more than %d values", s, max);
         q[n++] = v;
         if (*end == '\0') return n;
-        if (*end != ',') usage_error("--start '%s': values are separated by commas", s);
+        if (*end != ',') die(EXIT_USAGE, "--start '%s': values are separated by commas", s);
         p = end + 1;
     }
 }
@@ -371,15 +369,15 @@ int main(int argc, char **argv)
             errno = 0;
             tau = strtod(optarg, &end);
             if (errno != 0 || end == optarg || *end != '\0' || !(tau >= 0.0 && tau <= 10.0))
-                usage_error("--tau '%s' is not a time constant in 0..10 s", optarg);
+                die(EXIT_USAGE, "--tau '%s' is not a time constant in 0..10 s", optarg);
             break;
         }
         case O_CONTROL: control_path = optarg; break;
         case O_INJECT: {
-            if (n_injects == MAX_INJECTS) usage_error("more than %d --inject actions", MAX_INJECTS);
+            if (n_injects == MAX_INJECTS) die(EXIT_USAGE, "more than %d --inject actions", MAX_INJECTS);
             char err[256];
             inject *in = &injects[n_injects];
-            if (ks_inject_parse(optarg, &in->t, &in->a, err, sizeof err) != 0) usage_error("%s", err);
+            if (ks_inject_parse(optarg, &in->t, &in->a, err, sizeof err) != 0) die(EXIT_USAGE, "%s", err);
             n_injects++;
             break;
         }
@@ -387,35 +385,40 @@ int main(int argc, char **argv)
         case O_LOG: log_path = optarg; break;
         case O_START: start_arg = optarg; break;
         case O_HELP: fputs(usage_text, stdout); return 0;
-        case ':': usage_error("option %s needs a value", argv[optind - 1]);
-        default: usage_error("unknown option '%s'", argv[optind - 1]);
+        case ':': die(EXIT_USAGE, "option %s needs a value", argv[optind - 1]);
+        default:
+            /* optopt: the letter of an unknown short option (argv[optind - 1] may be an earlier word when it
+             * stands in a group such as -xy), the value of a long option given "=VALUE" it does not take */
+            if (optopt > ' ' && optopt < 0x7F) die(EXIT_USAGE, "unknown option '-%c'", optopt);
+            if (optopt == O_HELP) die(EXIT_USAGE, "option --help takes no value ('%s')", argv[optind - 1]);
+            die(EXIT_USAGE, "unknown option '%s'", argv[optind - 1]);
         }
     }
-    if (optind < argc) usage_error("unexpected argument '%s'", argv[optind]);
-    if (ifname == NULL) usage_error("--can IF is required (e.g. --can vcan0)");
-    if (robot == NULL) usage_error("--robot NAME is required");
+    if (optind < argc) die(EXIT_USAGE, "unexpected argument '%s'", argv[optind]);
+    if (ifname == NULL) die(EXIT_USAGE, "--can IF is required (e.g. --can vcan0)");
+    if (robot == NULL) die(EXIT_USAGE, "--robot NAME is required");
     const ks_model *m = ks_robot_find(robot);
     if (m == NULL) {
         list_robots();
-        usage_error("unknown robot '%s'", robot);
+        die(EXIT_USAGE, "unknown robot '%s'", robot);
     }
     int n_max = m->n_joints < KS_BUS_MAX_NODE ? m->n_joints : KS_BUS_MAX_NODE;
-    if (nodes > n_max) usage_error("--nodes %ld: robot %s has %d joints", nodes, m->name, n_max);
+    if (nodes > n_max) die(EXIT_USAGE, "--nodes %ld: robot %s has %d joints", nodes, m->name, n_max);
     int n = nodes > 0 ? (int)nodes : n_max;
     double start[KS_MAX_JOINTS];
     int n_start = 0;
     if (start_arg != NULL) {
         n_start = parse_start(start_arg, start, KS_MAX_JOINTS);
-        if (n_start != n) usage_error("--start has %d values for %d drives", n_start, n);
+        if (n_start != n) die(EXIT_USAGE, "--start has %d values for %d drives", n_start, n);
     }
     for (int i = 0; i < n_injects; i++)
         if (injects[i].a.node > n)
-            usage_error("--inject: node %u does not exist (drives are 1..%d)", (unsigned)injects[i].a.node, n);
+            die(EXIT_USAGE, "--inject: node %u does not exist (drives are 1..%d)", (unsigned)injects[i].a.node, n);
 
     log_fp = stderr;
     if (log_path != NULL) {
         log_fp = fopen(log_path, "w");
-        if (log_fp == NULL) runtime_error("cannot write the log '%s': %s", log_path, strerror(errno));
+        if (log_fp == NULL) die(EXIT_RUNTIME, "cannot write the log '%s': %s", log_path, strerror(errno));
     }
     clock_gettime(CLOCK_MONOTONIC, &t0);
 
@@ -430,9 +433,9 @@ int main(int argc, char **argv)
     sigprocmask(SIG_BLOCK, &mask, NULL);
     int sig_fd = signalfd(-1, &mask, SFD_NONBLOCK | SFD_CLOEXEC);
     int tick_fd = timerfd_create(CLOCK_MONOTONIC, TFD_NONBLOCK | TFD_CLOEXEC);
-    if (sig_fd < 0 || tick_fd < 0) runtime_error("signalfd / timerfd: %s", strerror(errno));
+    if (sig_fd < 0 || tick_fd < 0) die(EXIT_RUNTIME, "signalfd / timerfd: %s", strerror(errno));
     struct itimerspec its = {.it_interval = {0, TICK_NS}, .it_value = {0, TICK_NS}};
-    if (timerfd_settime(tick_fd, 0, &its, NULL) != 0) runtime_error("timerfd_settime: %s", strerror(errno));
+    if (timerfd_settime(tick_fd, 0, &its, NULL) != 0) die(EXIT_RUNTIME, "timerfd_settime: %s", strerror(errno));
 
     static ks_drive drives[KS_BUS_MAX_NODE];
     static snapshot snap[KS_BUS_MAX_NODE];
@@ -457,7 +460,7 @@ int main(int argc, char **argv)
                                 {.fd = sig_fd, .events = POLLIN}, {.fd = ctl.is_fifo ? ctl.fd : -1, .events = POLLIN}};
         if (poll(pfd, 4, -1) < 0) {
             if (errno == EINTR) continue;
-            runtime_error("poll: %s", strerror(errno));
+            die(EXIT_RUNTIME, "poll: %s", strerror(errno));
         }
         if (pfd[2].revents & POLLIN) {
             struct signalfd_siginfo si;
@@ -466,7 +469,7 @@ int main(int argc, char **argv)
                 break;
             }
         }
-        if (pfd[0].revents & (POLLERR | POLLHUP | POLLNVAL)) runtime_error("CAN socket on '%s' failed", ifname);
+        if (pfd[0].revents & (POLLERR | POLLHUP | POLLNVAL)) die(EXIT_RUNTIME, "CAN socket on '%s' failed", ifname);
         if (pfd[0].revents & POLLIN) {
             struct can_frame cf;
             ssize_t r;
@@ -481,13 +484,14 @@ int main(int argc, char **argv)
                 uint32_t t = now_us();
                 for (int j = 0; j < n; j++) ks_drive_on_frame(&drives[j], &f, t);
             }
-            if (r < 0 && errno != EAGAIN && errno != EINTR) runtime_error("reading '%s': %s", ifname, strerror(errno));
+            if (r < 0 && errno != EAGAIN && errno != EINTR)
+                die(EXIT_RUNTIME, "reading '%s': %s", ifname, strerror(errno));
         }
         if (pfd[3].revents & POLLIN) read_control(&ctl, &s);
         if (pfd[1].revents & POLLIN) {
             uint64_t expirations;
             if (read(tick_fd, &expirations, sizeof expirations) < 0 && errno != EAGAIN)
-                runtime_error("timerfd: %s", strerror(errno));
+                die(EXIT_RUNTIME, "timerfd: %s", strerror(errno));
             uint32_t t = now_us();
             for (int j = 0; j < n; j++) ks_drive_advance(&drives[j], t);
             double el = elapsed_s();
