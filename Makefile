@@ -42,6 +42,7 @@ include firmware/app/app.mk
 include firmware/port/posix/posix.mk
 include tools/sim/sim.mk
 include tools/linksend/linksend.mk
+include tools/buscheck/buscheck.mk
 include tools/kdlref/kdlref.mk
 include tools/bench/bench.mk
 include tools/jointsim/jointsim.mk

@@ -51,6 +51,8 @@ wait_candump_bound() {
   return 1
 }
 
+dump_dir=/run/kinsync-hil   # tmpfs (virtme-init mounts one on /run)
+mkdir -p "$dump_dir"
 n=0 failed=0
 for spec in "$@"; do
   name=${spec%:*} limit=${spec##*:}
@@ -64,13 +66,16 @@ for spec in "$@"; do
   if ! fresh_vcan >"$dir/rig.log" 2>&1; then
     rc=90 note="could not create vcan0"
   else
-    stdbuf -oL candump -L vcan0 >"$dir/candump.log" 2>"$dir/candump.err" &
+    # candump writes into the guest's tmpfs (a 9p write per line would load the guest and drop
+    # frames; a large socket buffer too) and the log is copied out when the scenario ends.
+    candump=$dump_dir/$name.log
+    stdbuf -oL candump -L -r 4194304 vcan0 >"$candump" 2>"$dir/candump.err" &
     dump=$!
     wait_candump_bound || note="candump not bound to vcan0 after 5 s"
 
     # The scenario runs in its own process group (timeout makes itself the
     # group leader), so everything it started can be ended afterwards.
-    (cd "$repo" && exec env OUT="$dir" CAN=vcan0 REPO="$repo" BUILD="$build" \
+    (cd "$repo" && exec env OUT="$dir" CAN=vcan0 CANDUMP="$candump" REPO="$repo" BUILD="$build" \
         HIL_SCENARIO="$name" HIL_TIMEOUT="$limit" \
         timeout -k 5 "$limit" bash "$repo/tests/hil/$name.sh") \
       >"$dir/scenario.log" 2>&1 &
@@ -84,6 +89,7 @@ for spec in "$@"; do
     kill -TERM -- -$pid 2>/dev/null && sleep 0.5
     kill -KILL -- -$pid 2>/dev/null
     kill -TERM $dump 2>/dev/null; wait $dump 2>/dev/null
+    cp "$candump" "$dir/candump.log" && rm -f "$candump"
     [ -s "$dir/candump.err" ] || rm -f "$dir/candump.err"
   fi
 

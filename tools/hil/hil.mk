@@ -7,8 +7,9 @@
 # in your component's .mk), and the binaries it runs to HIL_DEPS (`HIL_DEPS += $(JOINTSIM)` in
 # your component's .mk; those are all included before this file and before tests/).
 # make test runs them too (tests/hil/test_rig.sh), in the same single boot as the rig's self-tests.
-HIL_SCENARIOS := smoke $(filter-out smoke,$(HIL_SCENARIOS))
-HIL_DEPS +=
+# reach, silent_drive, malformed: issue 3's scenarios (a), (b), (c) on dual_arm_13 (tests/hil/rig_common.sh)
+HIL_SCENARIOS := smoke reach silent_drive malformed $(filter-out smoke reach silent_drive malformed,$(HIL_SCENARIOS))
+HIL_DEPS += $(JOINTSIM) $(FW_POSIX) $(LINKSEND) $(BUSCHECK)
 HIL_RUN := tools/hil/run
 
 .PHONY: hil hil-kernel

@@ -3,7 +3,8 @@
 #
 # The rig runs each scenario inside the guest with
 #   OUT    this scenario's output folder (host-visible; write everything here)
-#   CAN    the CAN interface, a fresh vcan0 (candump -L logs it to $OUT/candump.log)
+#   CAN    the CAN interface, a fresh vcan0 (candump -L logs it to $CANDUMP, in the guest's
+#          tmpfs while the scenario runs; the rig copies it to $OUT/candump.log afterwards)
 #   REPO   repository root (read-only in the guest)
 #   BUILD  build folder (read-only in the guest): run the binaries under it
 # and the working directory is $REPO. Exit 0 = pass, anything else = fail.
@@ -14,7 +15,7 @@
 #   hil_stop NAME [S]         SIGTERM, then SIGKILL after S s (default 5); returns its status (143 = died of SIGTERM)
 #   hil_running NAME          true while NAME runs
 #   hil_wait_log NAME ERE [S] wait (default 10 s) until $OUT/NAME.log has a line matching ERE
-#   hil_frames [ERE]          frames in $OUT/candump.log (matching ERE, e.g. ' 123#')
+#   hil_frames [ERE]          frames in $CANDUMP so far (matching ERE, e.g. ' 123#')
 #   hil_wait_frames N [ERE] [S]  wait (default 10 s) until hil_frames [ERE] >= N
 #   hil_result KEY VALUE      record a result in $OUT/results.json (VALUE: kept as JSON when it is
 #                             a number, true/false/null, "...", [...] or {...}; else a string)
@@ -26,6 +27,7 @@
 
 : "${OUT:?OUT not set: scenarios run under tools/hil/run}"
 : "${CAN:=vcan0}"
+: "${CANDUMP:=$OUT/candump.log}"
 declare -A _hil_pid=()
 
 _hil_alive() {   # PID is running (a zombie counts as gone)
@@ -97,9 +99,9 @@ hil_wait_log() {
 
 hil_frames() {
   if [ $# -eq 0 ]; then
-    grep -c '#' "$OUT/candump.log" 2>/dev/null || true
+    grep -c '#' "$CANDUMP" 2>/dev/null || true
   else
-    grep -Ec -- "$1" "$OUT/candump.log" 2>/dev/null || true
+    grep -Ec -- "$1" "$CANDUMP" 2>/dev/null || true
   fi
 }
 

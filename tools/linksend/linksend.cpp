@@ -2,6 +2,7 @@
 // object poses (static: the reach to the initial grasp; or moving) stamped in firmware time, starts
 // the planner and reports what the firmware's telemetry says.
 #include <poll.h>
+#include <signal.h>
 
 #include <chrono>
 #include <cmath>
@@ -23,10 +24,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+volatile sig_atomic_t stop_requested = 0;
+void on_signal(int) { stop_requested = 1; }
+
 struct Options {
     std::string can, task = "carry", results;
     double rate = 30.0, duration = 20.0;
-    bool motion = false;
+    bool motion = false, print_start = false;
 };
 
 void usage(std::FILE *f)
@@ -34,8 +38,12 @@ void usage(std::FILE *f)
     std::fprintf(f,
                  "usage: kinsync-linksend --can IF [--task carry|pliers|rudder] [--rate HZ] [--duration S]\n"
                  "                        [--motion] [--results FILE]\n"
+                 "       kinsync-linksend --task NAME --print-start\n"
                  "Waits for the firmware (FW_STATUS), uploads the task setup, streams the task's object poses\n"
-                 "(static at the initial grasp unless --motion), sends start, and reports the EE errors.\n");
+                 "(static at the initial grasp unless --motion), sends start, and reports the EE errors each\n"
+                 "second; stops after --duration S (default 20) or on SIGINT/SIGTERM, then writes --results.\n"
+                 "--print-start prints the task's start joint positions (rad, comma-separated) for\n"
+                 "kinsync-jointsim --start, and exits.\n");
 }
 
 int parse(int argc, char **argv, Options &o)
@@ -46,8 +54,8 @@ int parse(int argc, char **argv, Options &o)
             usage(stdout);
             std::exit(0);
         }
-        if (opt == "--motion") {
-            o.motion = true;
+        if (opt == "--motion" || opt == "--print-start") {
+            (opt == "--motion" ? o.motion : o.print_start) = true;
             continue;
         }
         if (a + 1 >= argc) {
@@ -65,7 +73,7 @@ int parse(int argc, char **argv, Options &o)
             return -1;
         }
     }
-    if (o.can.empty() || !(o.rate > 0) || !(o.duration > 0)) {
+    if ((o.can.empty() && !o.print_start) || !(o.rate > 0) || !(o.duration > 0)) {
         std::fprintf(stderr, "kinsync-linksend: --can is required; --rate and --duration must be positive\n");
         return -1;
     }
@@ -174,18 +182,27 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "kinsync-linksend: unknown task '%s' (carry, pliers, rudder)\n", o.task.c_str());
         return 2;
     }
+    if (o.print_start) {
+        for (size_t j = 0; j < sc->start.size(); j++) std::printf("%s%.6g", j ? "," : "", sc->start[j]);
+        std::printf("\n");
+        return 0;
+    }
     char why[256];
     int fd = ks_socketcan_open(o.can.c_str(), why, sizeof why);
     if (fd < 0) {
         std::fprintf(stderr, "kinsync-linksend: %s\n", why);
         return 1;
     }
+    struct sigaction sa {};
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
     Telemetry tm;
     auto t0 = Clock::now(), next_pose = t0, next_report = t0, started_at = t0;
     bool started = false, task_sent = false;
     uint8_t seq = 0;
     const auto pose_period = std::chrono::microseconds(static_cast<long>(1e6 / o.rate));
-    while (std::chrono::duration<double>(Clock::now() - t0).count() < o.duration) {
+    while (!stop_requested && std::chrono::duration<double>(Clock::now() - t0).count() < o.duration) {
         pollfd p{fd, POLLIN, 0};
         poll(&p, 1, 2);
         ks_can_frame f;

@@ -1,0 +1,49 @@
+# Shared by the dual_arm_13 rig scenarios: start the drives (at the carry task's start
+# configuration) and the posix firmware, stream the carry task's initial poses with the host-link
+# sender, judge the candump log with kinsync-buscheck. Sourced after tools/hil/lib.sh.
+bin=$BUILD/rel
+JOINTSIM=$bin/tools/jointsim/kinsync-jointsim
+FW=$bin/firmware/port/posix/kinsync-fw
+LINKSEND=$bin/tools/linksend/kinsync-linksend
+BUSCHECK=$bin/tools/buscheck/kinsync-buscheck
+
+# rig_start [JOINTSIM OPTION]...: drives, firmware, sender; returns once the planner runs.
+rig_start() {
+  local start
+  start=$("$LINKSEND" --task carry --print-start) || hil_fail "linksend --print-start failed"
+  # real-time priorities, as on a real controller: the drives (hardware, in reality) above the
+  # firmware loop, both above the sender and candump, so a busy TCG guest delays them least
+  hil_start drives chrt -f 60 "$JOINTSIM" --can "$CAN" --robot dual_arm_13 --start "$start" "$@"
+  hil_start fw chrt -f 50 "$FW" --can "$CAN" --robot dual_arm_13 --rate 100
+  hil_check "firmware configured the drives (READY)" hil_wait_log fw 'state ready' 30
+  hil_start sender "$LINKSEND" --can "$CAN" --task carry --duration 90 --results "$OUT/linksend.json"
+  hil_check "planner running (RUN)" hil_wait_log sender 'state run' 20
+}
+
+# rig_wait_errors BOUND S: waits (up to S s) until the firmware reports every EE's weighted error
+# norm below BOUND (the sender prints them each second); the judgement is buscheck's, not this.
+rig_wait_errors() {
+  local bound=$1 limit=$2 i
+  for ((i = 0; i < limit; i++)); do
+    tail -n1 "$OUT/sender.log" | awk -v b="$bound" '/state run .* errors/ {
+        ok = NF > 8; for (k = 9; k <= NF; k++) if ($k + 0 >= b) ok = 0; exit !ok } { exit 1 }' && return 0
+    sleep 1
+  done
+  echo "rig_wait_errors: errors not below $bound after $limit s: $(tail -n1 "$OUT/sender.log")"
+  return 0
+}
+
+# rig_judge [BUSCHECK OPTION]...: stops the firmware (while poses still flow), the sender and the
+# drives, then checks the log; records the sender's and buscheck's results.
+rig_judge() {
+  hil_running fw && hil_stop fw 5
+  hil_stop sender 5
+  hil_stop drives 5
+  [ -s "$OUT/linksend.json" ] && hil_result linksend "$(cat "$OUT/linksend.json")"
+  sleep 0.5   # candump writes the last frames
+  "$BUSCHECK" --log "$CANDUMP" --task carry --out "$OUT/buscheck.json" "$@" >"$OUT/buscheck.log" 2>&1
+  local rc=$?
+  [ -s "$OUT/buscheck.json" ] && hil_result bus "$(cat "$OUT/buscheck.json")"
+  [ $rc -eq 0 ] || hil_fail "buscheck: $(grep FAIL "$OUT/buscheck.log" | head -3 | tr '\n' ';')"
+  echo "ok: buscheck"
+}
