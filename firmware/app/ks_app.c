@@ -41,6 +41,7 @@ void ks_app_init(ks_app *a, const ks_app_config *c, const ks_can_tx *tx, uint32_
         a->state = KS_LINK_STATE_FAULT;
         return;
     }
+    a->init_ok = true;
     ks_co_configure(&a->co, now_us);
     a->state = KS_LINK_STATE_CONFIGURE;
 }

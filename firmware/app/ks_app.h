@@ -50,6 +50,7 @@ typedef struct {
     ks_link_setup setup;
     ks_planner pl;
     ks_task task;
+    bool init_ok;                  /* the bus manager and the planner accepted the configuration */
     bool task_ok;                  /* the task setup is complete and fits the robot */
     ks_frame_track track[KS_TARGETS_MAX_FRAMES];
     uint8_t state;                 /* KS_LINK_STATE_* */

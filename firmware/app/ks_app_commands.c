@@ -76,20 +76,30 @@ static int start(ks_app *a)
     return 0;
 }
 
-/* FAULT_RESET: clears EMCYs and silence counts, resets drive faults, holds where the drives are (a
- * re-enabled drive must not jump to an old target); a drive that rebooted or left Operational, or a
- * failed configuration, is configured again (CONFIGURE -> ENABLE -> READY). */
+/* A drive lost its configuration or supervision: rebooted, left Operational, or its heartbeat stopped
+ * (a rebooted drive's heartbeat time is back at 0). */
+static bool needs_configure(const ks_app *a)
+{
+    for (int j = 0; j < a->co.n_drives; j++) {
+        const ks_co_drive *d = &a->co.drive[j];
+        if (d->rebooted || d->heartbeat_lost || (d->operational_seen && d->nmt_state != KS_NMT_STATE_OPERATIONAL))
+            return true;
+    }
+    return false;
+}
+
+/* FAULT_RESET (not in RUN, where nothing is held): clears EMCYs and silence counts, resets drive faults,
+ * holds where the drives are (a re-enabled drive must not jump to an old target); drives that lost their
+ * configuration or supervision, or a failed configuration, are configured again (CONFIGURE -> ENABLE ->
+ * READY). */
 static int fault_reset(ks_app *a)
 {
-    if (a->co.n_drives == 0) return -1; /* the configuration itself was refused at start: nothing to redo */
+    if (!a->init_ok || a->state == KS_LINK_STATE_RUN) return -1; /* start-up refused: nothing to redo */
     ks_co_clear_emcy(&a->co);
     memset(a->missing, 0, sizeof a->missing);
     a->fault_reset = true;
     if (a->state >= KS_LINK_STATE_ENABLE) ks_app_hold_here(a);
-    int j;
-    bool rebooted = ks_co_first_fault(&a->co, &j) == KS_CO_FAULT_NOT_OPERATIONAL;
-    if (a->state == KS_LINK_STATE_FAULT || (rebooted && a->state != KS_LINK_STATE_RUN))
-        ks_app_enter(a, KS_LINK_STATE_CONFIGURE);
+    if (a->state == KS_LINK_STATE_FAULT || needs_configure(a)) ks_app_enter(a, KS_LINK_STATE_CONFIGURE);
     return 0;
 }
 

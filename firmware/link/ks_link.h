@@ -149,7 +149,7 @@ typedef struct {
     uint8_t reason;       /* KS_LINK_REASON_* */
     uint8_t node;         /* drive node, 0 none */
     uint16_t emcy_code;   /* EMCY error code, 0 none */
-    uint32_t detail;      /* reason-specific detail */
+    uint32_t detail;      /* the firmware's period counter when it happened */
 } ks_link_fault;
 
 /* LINK_COMMAND: -1 if method or network > 1 or value non-finite. */

@@ -179,7 +179,7 @@ static void test_drive_reboot(void **state)
     assert_int_equal(rig.app.state, KS_LINK_STATE_HOLD);
     assert_int_equal(rig.app.fault_node, 4);
     rig_send_command(&rig, KS_LINK_CMD_START);
-    rig_run(&rig, 50000u);
+    rig_run(&rig, 1000000u); /* its heartbeat is off again (0x1017 = 0 after a reboot): lost, too */
     assert_int_equal(rig.app.state, KS_LINK_STATE_HOLD); /* refused: the drive is not configured */
     rig_send_command(&rig, KS_LINK_CMD_FAULT_RESET);
     assert_true(rig_run_until_state(&rig, KS_LINK_STATE_READY, 3000000u));
