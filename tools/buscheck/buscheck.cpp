@@ -197,9 +197,11 @@ int main(int argc, char **argv)
                 const ks_joint &jt = m->joints[node - 1];
                 float q = ks_from_counts(p.position, jt.type == KS_JOINT_PRISMATIC);
                 if (q < jt.lower - 1e-4f || q > jt.upper + 1e-4f) limit_violations++;
-                // a disabling RPDO (shutdown: controlword without enable operation) moves nothing
+                // against the last target before the HOLD; a disabling RPDO (shutdown: controlword
+                // without enable operation) moves nothing
+                if (node == o.silenced && !hold_seen) held_target = p.position;
                 if (hold_seen && node == o.silenced && (p.word & 0x0Fu) == 0x0Fu) {
-                    if (rpdo_after_hold++ == 0) held_target = p.position;
+                    rpdo_after_hold++;
                     max_move_after_hold = std::max(max_move_after_hold, std::abs(p.position - held_target));
                 }
             }
