@@ -32,6 +32,7 @@ $(foreach v,$(VARIANTS),$(eval $(call variant_rules,$(v))))
 # objects of sources $(2) in variant $(1)
 objs = $(patsubst %.cpp,$(BUILD)/$(1)/%.o,$(patsubst %.c,$(BUILD)/$(1)/%.o,$(2)))
 
+include lcmtypes/lcmtypes.mk
 include firmware/core/core.mk
 include tools/urdfgen/urdfgen.mk
 include firmware/robots/robots.mk

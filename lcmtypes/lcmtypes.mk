@@ -1,0 +1,37 @@
+# lcmtypes: C, C++, Java and Python generated from lcmtypes/*.lcm by lcm-gen under $(BUILD)/lcmtypes/,
+# the Java classes compiled into the jar lcm-spy loads (make spy).
+#   $(LCMTYPES_CPP)   stamp: C++ headers in $(BUILD)/lcmtypes/cpp/kinsync/*.hpp (-I$(BUILD)/lcmtypes/cpp)
+#   $(LCMTYPES_C)     stamp: C sources and headers in $(BUILD)/lcmtypes/c/
+#   $(LCMTYPES_PY)    stamp: Python package in $(BUILD)/lcmtypes/python/kinsync/
+#   $(LCMTYPES_JAR)   the jar
+# Link C++ users with $(LCM_LIBS).
+LCMTYPES_SRC := $(wildcard lcmtypes/*.lcm)
+LCMTYPES_DIR := $(BUILD)/lcmtypes
+LCMTYPES_CPP := $(LCMTYPES_DIR)/cpp/.stamp
+LCMTYPES_C := $(LCMTYPES_DIR)/c/.stamp
+LCMTYPES_PY := $(LCMTYPES_DIR)/python/.stamp
+LCMTYPES_JAR := $(LCMTYPES_DIR)/kinsync_lcmtypes.jar
+LCM_JAR := /usr/share/java/lcm.jar
+LCM_LIBS := -llcm
+
+$(LCMTYPES_CPP): $(LCMTYPES_SRC) | $(DEPS_STAMP)
+	@rm -rf $(@D) && mkdir -p $(@D)
+	lcm-gen -x --cpp-hpath $(@D) $(LCMTYPES_SRC)
+	@touch $@
+$(LCMTYPES_C): $(LCMTYPES_SRC) | $(DEPS_STAMP)
+	@rm -rf $(@D) && mkdir -p $(@D)
+	lcm-gen -c --c-cpath $(@D) --c-hpath $(@D) $(LCMTYPES_SRC)
+	@touch $@
+$(LCMTYPES_PY): $(LCMTYPES_SRC) | $(DEPS_STAMP)
+	@rm -rf $(@D) && mkdir -p $(@D)
+	lcm-gen -p --ppath $(@D) $(LCMTYPES_SRC)
+	@touch $@
+$(LCMTYPES_JAR): $(LCMTYPES_SRC) | $(DEPS_STAMP)
+	@rm -rf $(LCMTYPES_DIR)/java && mkdir -p $(LCMTYPES_DIR)/java/classes
+	lcm-gen -j --jpath $(LCMTYPES_DIR)/java $(LCMTYPES_SRC)
+	javac -nowarn -cp $(LCM_JAR) -d $(LCMTYPES_DIR)/java/classes $(LCMTYPES_DIR)/java/kinsync/*.java
+	jar cf $@ -C $(LCMTYPES_DIR)/java/classes .
+
+ALL_TARGETS += $(LCMTYPES_CPP) $(LCMTYPES_C) $(LCMTYPES_PY) $(LCMTYPES_JAR)
+.PHONY: lcmtypes
+lcmtypes: $(LCMTYPES_CPP) $(LCMTYPES_C) $(LCMTYPES_PY) $(LCMTYPES_JAR)
