@@ -48,6 +48,7 @@ include tools/kdlref/kdlref.mk
 include tools/bench/bench.mk
 include tools/jointsim/jointsim.mk
 include tools/hil/hil.mk
+include tools/spy/spy.mk
 # last: test areas refer to the tools above
 include tests/tests.mk
 

@@ -22,9 +22,11 @@ $(LCMTYPES_C): $(LCMTYPES_SRC) | $(DEPS_STAMP)
 	@rm -rf $(@D) && mkdir -p $(@D)
 	lcm-gen -c --c-cpath $(@D) --c-hpath $(@D) $(LCMTYPES_SRC)
 	@touch $@
-$(LCMTYPES_PY): $(LCMTYPES_SRC) | $(DEPS_STAMP)
+$(LCMTYPES_PY): $(LCMTYPES_SRC) lcmtypes/lcmtypes.mk | $(DEPS_STAMP)
 	@rm -rf $(@D) && mkdir -p $(@D)
 	lcm-gen -p --ppath $(@D) $(LCMTYPES_SRC)
+	@# lcm-gen 1.3.1 decodes boolean arrays into a one-shot map object on Python 3: make it a list
+	sed -i 's/= map(bool, \(.*\))$$/= list(map(bool, \1))/' $(@D)/kinsync/*.py
 	@touch $@
 $(LCMTYPES_JAR): $(LCMTYPES_SRC) | $(DEPS_STAMP)
 	@rm -rf $(LCMTYPES_DIR)/java && mkdir -p $(LCMTYPES_DIR)/java/classes
