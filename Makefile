@@ -42,6 +42,8 @@ include firmware/link/link.mk
 include firmware/app/app.mk
 include firmware/port/posix/posix.mk
 include tools/sim/sim.mk
+include host/taskgen/taskgen.mk
+include host/gateway/gateway.mk
 include tools/linksend/linksend.mk
 include tools/buscheck/buscheck.mk
 include tools/kdlref/kdlref.mk

@@ -1,5 +1,5 @@
 # tools/bench: make bench prints planner period timings, ours against a KDL baseline.
-BENCH_SRC := tools/bench/bench.cpp tools/sim/scenarios.cpp host/common/task_motion.cpp $(KDLREF_SRC)
+BENCH_SRC := tools/bench/bench.cpp tools/sim/scenarios.cpp $(TASK_SRC) $(KDLREF_SRC)
 BENCH := $(BUILD)/rel/tools/bench/kinsync-bench
 
 $(BUILD)/rel/tools/bench/%.o: INCLUDES += -Ihost/common -Itools/sim

@@ -37,10 +37,11 @@ struct Options {
 {
     if (why) std::fprintf(stderr, "kinsync-buscheck: %s\n", why);
     std::fprintf(why ? stderr : stdout,
-                 "usage: kinsync-buscheck --log CANDUMP.LOG [--task carry|pliers|rudder] [--out FILE.json]\n"
+                 "usage: kinsync-buscheck --log CANDUMP.LOG [--task NAME] [--out FILE.json]\n"
                  "         [--max-pos-err M] [--max-rot-err RAD] [--final-state NAME]\n"
                  "         [--silenced NODE --hold-within PERIODS]\n"
                  "Reads a candump -L log of the dual_arm_13 rig and checks it; prints JSON (also to --out).\n"
+                 "NAME: a task file host/tasks/NAME.json (carry, the default, pliers, rudder, wrench).\n"
                  "Exit status: 0 every given check holds, 1 a check failed, 2 bad usage or unreadable log.\n");
     std::exit(why ? 2 : 0);
 }
@@ -134,11 +135,14 @@ int main(int argc, char **argv)
 {
     Options o = parse(argc, argv);
     const ks_model *m = ks_robot_find("dual_arm_13");
-    const ks::Scenario *sc = nullptr;
-    static const auto all = ks::paper_scenarios();
-    for (const auto &s : all)
-        if (s.name == o.task && s.robot == m->name) sc = &s;
-    if (!sc) usage_exit(("unknown task '" + o.task + "' (carry, pliers, rudder)").c_str());
+    ks::Scenario task;
+    try {
+        task = ks::task_scenario(ks::task_path(o.task));
+    } catch (const ks::TaskFileError &e) {
+        usage_exit(("task '" + o.task + "': " + e.what()).c_str());
+    }
+    if (task.robot != m->name) usage_exit(("task '" + o.task + "' is for " + task.robot + ", not " + m->name).c_str());
+    const ks::Scenario *sc = &task;
     std::ifstream in(o.log);
     if (!in) {
         std::fprintf(stderr, "kinsync-buscheck: cannot read %s\n", o.log.c_str());

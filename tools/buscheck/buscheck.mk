@@ -1,5 +1,5 @@
 # tools/buscheck: judges a rig run from its candump log (kinsync-buscheck), rel variant.
-BUSCHECK_SRC := tools/buscheck/buscheck.cpp tools/sim/scenarios.cpp host/common/task_motion.cpp \
+BUSCHECK_SRC := tools/buscheck/buscheck.cpp tools/sim/scenarios.cpp $(TASK_SRC) \
                 $(BUS_SRC) $(LINK_SRC) $(CORE_SRC) $(ROBOT_C)
 BUSCHECK := $(BUILD)/rel/tools/buscheck/kinsync-buscheck
 

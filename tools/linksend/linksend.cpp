@@ -36,14 +36,15 @@ struct Options {
 void usage(std::FILE *f)
 {
     std::fprintf(f,
-                 "usage: kinsync-linksend --can IF [--task carry|pliers|rudder] [--rate HZ] [--duration S]\n"
+                 "usage: kinsync-linksend --can IF [--task NAME] [--rate HZ] [--duration S]\n"
                  "                        [--motion] [--results FILE]\n"
                  "       kinsync-linksend --task NAME --print-start\n"
                  "Waits for the firmware (FW_STATUS), uploads the task setup, streams the task's object poses\n"
                  "(static at the initial grasp unless --motion), sends start, and reports the EE errors each\n"
                  "second; stops after --duration S (default 20) or on SIGINT/SIGTERM, then writes --results.\n"
                  "--print-start prints the task's start joint positions (rad, comma-separated) for\n"
-                 "kinsync-jointsim --start, and exits.\n");
+                 "kinsync-jointsim --start, and exits. NAME: a task file host/tasks/NAME.json (carry, the\n"
+                 "default, pliers, rudder, wrench; directory $KINSYNC_TASKS when set).\n");
 }
 
 int parse(int argc, char **argv, Options &o)
@@ -174,14 +175,14 @@ int main(int argc, char **argv)
 {
     Options o;
     if (parse(argc, argv, o) != 0) return 2;
-    const ks::Scenario *sc = nullptr;
-    static const auto all = ks::paper_scenarios();
-    for (const auto &s : all)
-        if (s.name == o.task && s.robot == "dual_arm_13") sc = &s;
-    if (!sc) {
-        std::fprintf(stderr, "kinsync-linksend: unknown task '%s' (carry, pliers, rudder)\n", o.task.c_str());
+    ks::Scenario task;
+    try {
+        task = ks::task_scenario(ks::task_path(o.task));
+    } catch (const ks::TaskFileError &e) {
+        std::fprintf(stderr, "kinsync-linksend: task '%s': %s\n", o.task.c_str(), e.what());
         return 2;
     }
+    const ks::Scenario *sc = &task;
     if (o.print_start) {
         for (size_t j = 0; j < sc->start.size(); j++) std::printf("%s%.6g", j ? "," : "", sc->start[j]);
         std::printf("\n");

@@ -1,5 +1,5 @@
 # tools/linksend: host-link test sender for the rig (until the gateway).
-LINKSEND_SRC := tools/linksend/linksend.cpp tools/sim/scenarios.cpp host/common/task_motion.cpp \
+LINKSEND_SRC := tools/linksend/linksend.cpp tools/sim/scenarios.cpp $(TASK_SRC) $(ROBOT_C) \
                 firmware/port/posix/socketcan.c $(LINK_SRC) $(CORE_SRC)
 LINKSEND := $(BUILD)/rel/tools/linksend/kinsync-linksend
 

@@ -1,4 +1,4 @@
-// kinsync-sim: runs the paper's scenarios on the planner core and writes logs and results.
+// kinsync-sim: runs the paper's scenarios and the task files on the planner core; writes logs and results.
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -20,9 +20,10 @@ namespace {
 void usage(std::FILE *f)
 {
     std::fprintf(f,
-                 "usage: kinsync-sim [--scenario NAME|all] [--combination NAME|all] [--joints ideal|lag]\n"
-                 "                   [--tau SECONDS] [--out DIR]\n"
-                 "Runs the paper's scenarios (three_arm_reach, carry, pliers, rudder) with the planner\n"
+                 "usage: kinsync-sim [--scenario NAME|all | --task FILE] [--combination NAME|all]\n"
+                 "                   [--joints ideal|lag] [--tau SECONDS] [--out DIR]\n"
+                 "Runs the scenarios (three_arm_reach, and the task files carry, pliers, rudder, wrench of\n"
+                 "host/tasks/, or of $KINSYNC_TASKS when set), or the task file FILE, with the planner\n"
                  "combinations (traditional, subbase, traditional+network, subbase+network) and writes\n"
                  "DIR/<scenario>/<combination>/log.csv per run and DIR/results.json (default DIR: build/sim).\n");
 }
@@ -47,7 +48,7 @@ json metrics_json(const ks::RunMetrics &r)
 
 int main(int argc, char **argv)
 {
-    std::string scenario = "all", combination = "all", out = "build/sim";
+    std::string scenario = "all", combination = "all", out = "build/sim", task_file;
     ks::JointModel jm;
     for (int a = 1; a < argc; a++) {
         std::string opt = argv[a];
@@ -59,6 +60,7 @@ int main(int argc, char **argv)
             return argv[++a];
         };
         if (opt == "--scenario") scenario = value();
+        else if (opt == "--task") task_file = value();
         else if (opt == "--combination") combination = value();
         else if (opt == "--out") out = value();
         else if (opt == "--tau") jm.tau = std::atof(value().c_str());
@@ -83,8 +85,19 @@ int main(int argc, char **argv)
         return 2;
     }
 
+    if (!task_file.empty() && scenario != "all") {
+        std::fprintf(stderr, "kinsync-sim: give --scenario or --task, not both\n");
+        return 2;
+    }
+    std::vector<ks::Scenario> scenarios;
+    try {
+        scenarios = task_file.empty() ? ks::all_scenarios() : std::vector<ks::Scenario>{ks::task_scenario(task_file)};
+    } catch (const ks::TaskFileError &e) {
+        std::fprintf(stderr, "kinsync-sim: %s\n", e.what());
+        return 2;
+    }
     std::vector<std::pair<ks::Scenario, ks::Combination>> todo;
-    for (const auto &sc : ks::paper_scenarios())
+    for (const auto &sc : scenarios)
         for (const auto &c : ks::combinations())
             if ((scenario == "all" || scenario == sc.name) && (combination == "all" || combination == c.name))
                 todo.emplace_back(sc, c);

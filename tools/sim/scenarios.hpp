@@ -1,10 +1,11 @@
-// The paper's scenarios: robot, planner parameters (Tables 3, 5, 6), start configuration, task motion.
+// The simulator's scenarios: robot, planner parameters, start configuration, task motion. The
+// dual-arm tasks come from the task files host/tasks/*.json (task_path); the three-arm reach is here.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "task_motion.hpp"
+#include "task_file.hpp"
 
 extern "C" {
 #include "ks_planner.h"
@@ -23,8 +24,15 @@ struct Scenario {
     int static_periods;       // static scenarios: periods simulated in all
 };
 
-// All scenarios, in report order.
+// The paper's scenarios, in report order: three_arm_reach, carry, pliers, rudder. Throws
+// TaskFileError when a task file is missing or wrong.
 std::vector<Scenario> paper_scenarios();
+
+// The paper's scenarios and the tasks of our own (wrench): what kinsync-sim runs by default.
+std::vector<Scenario> all_scenarios();
+
+// The scenario of a task file (load_task_for_robot).
+Scenario task_scenario(const std::string &path);
 
 // The four planner combinations, in report order: traditional, subbase, traditional+network, subbase+network.
 struct Combination {

@@ -10,8 +10,6 @@ extern "C" {
 
 namespace ks {
 
-namespace {
-
 ks_pose to_pose(const Eigen::Isometry3d &f)
 {
     ks_pose p;
@@ -27,6 +25,8 @@ Eigen::Isometry3d to_frame(const ks_pose &p)
 {
     return pose_from_rotvec(Eigen::Vector3d(p.p[0], p.p[1], p.p[2]), Eigen::Vector3d(p.rv[0], p.rv[1], p.rv[2]));
 }
+
+namespace {
 
 void csv_header(std::FILE *f, const ks_model &m)
 {

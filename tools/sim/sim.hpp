@@ -23,6 +23,10 @@ struct RunMetrics {
     double max_velocity_error_gap = 0.0;        // task phase: max over periods of max_i w_i - min_i w_i
 };
 
+// Pose as the planner takes it (float position and rotation vector), and back.
+ks_pose to_pose(const Eigen::Isometry3d &f);
+Eigen::Isometry3d to_frame(const ks_pose &p);
+
 // Runs scenario sc with combination c; writes one CSV row per period to csv when not null.
 RunMetrics run(const Scenario &sc, const Combination &c, const JointModel &jm, std::FILE *csv);
 

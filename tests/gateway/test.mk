@@ -1,0 +1,19 @@
+# tests/gateway: the gateway core without sockets (CMocka, ASan + UBSan): pose conversion and forwarding,
+# clock mapping, task upload, telemetry -> LCM, malformed and random input; and kinsync-gateway's command
+# line (test_cli.py finds the rel binary from the BUILD environment variable).
+GW_TEST_DIR := $(BUILD)/san/tests/gateway
+GW_TESTS := test_pose test_clock test_task test_telemetry test_joints test_fuzz
+GW_TEST_BINS := $(addprefix $(GW_TEST_DIR)/,$(GW_TESTS))
+
+$(GW_TEST_DIR)/%.o: INCLUDES += $(GATEWAY_INCLUDES) -Itests/gateway -Itests/unit
+$(addsuffix .o,$(GW_TEST_BINS)): | $(LCMTYPES_CPP)
+$(GW_TEST_BINS): $(GW_TEST_DIR)/%: $(GW_TEST_DIR)/%.o $(call objs,san,$(GATEWAY_LIB_SRC))
+	$(CXX) -fsanitize=address,undefined -o $@ $^ -lcmocka -lm
+
+export BUILD
+TESTS += $(GW_TEST_BINS) tests/gateway/test_cli.py
+TEST_DEPS += $(GW_TEST_BINS) $(GATEWAY)
+
+.PHONY: test-gateway
+test-gateway: $(GW_TEST_BINS) $(GATEWAY)
+	tests/run-all.sh $(GW_TEST_BINS) tests/gateway/test_cli.py

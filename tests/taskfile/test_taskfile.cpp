@@ -1,0 +1,280 @@
+/* Task files (host/tasks/NAME.json) and their parser (host/common/task_file.cpp):
+ * - every shipped file loads for its robot, with planner parameters the core accepts;
+ * - a table of broken files, each with one defect, each gives its exact message (file, field, expected);
+ * - the loaded carry task equals the values tools/sim/scenarios.cpp had in code before the task
+ *   files (written out here), its EE targets checked against an own Rodrigues formula. */
+#include <cmath>
+#include <csetjmp>
+#include <cstdarg>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "task_file.hpp"
+
+extern "C" {
+/* last: cmocka's fail() macro would clash with the C++ headers */
+#include <cmocka.h>
+}
+
+namespace {
+
+std::string g_dir;  // scratch directory of the broken files
+
+// A valid task on dual_arm_13 that the broken files differ from by one edit each.
+const char *kBase = R"({
+  "name": "t",
+  "robot": "dual_arm_13",
+  "frames": [
+    {"start": {"position": [0, -0.3, 0], "rotvec": [0, 0, 0]},
+     "motion": {"axis": [0, 0, -1], "rot_rate": 0.01, "lin_vel": [0.003, 0, 0], "period": 3.0}},
+    {"start": {"position": [0.1, -0.3, 0], "quaternion": [1, 0, 0, 0]}}
+  ],
+  "ees": [
+    {"frame": 0, "grasp": {"position": [0.1, -0.3, 0], "rotvec": [1.2, -1.2, -1.2]}},
+    {"frame": 1, "grasp": {"position": [-0.1, -0.3, 0.001], "quaternion": [0.5, 0.5, -0.5, -0.5]}}
+  ],
+  "start": [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.3],
+  "duration": 6.0,
+  "pose_rate": 30,
+  "reach": {"tol": 0.001, "periods_max": 20000},
+  "sim": {"mu": 0.005, "lambda": 0.01, "dt": 0.05, "char_length": 0.001, "subbase_gain": 5.0,
+          "network": {"eta": 0.03, "c": 2.0, "sigma": 1e-5, "delta": 1e-5}},
+  "firmware": {"method": "subbase", "network": true, "mu": 0.02, "lambda": 0.01, "subbase_gain": 0.2, "network_eta": 0.03}
+})";
+
+// Writes text to <g_dir>/name.json and returns the path.
+std::string write_file(const std::string &name, const std::string &text)
+{
+    std::string path = g_dir + "/" + name + ".json";
+    std::ofstream(path) << text;
+    return path;
+}
+
+// The message load_task_for_robot throws for path ("" when it loads).
+std::string error_of(const std::string &path)
+{
+    try {
+        ks::load_task_for_robot(path);
+    } catch (const ks::TaskFileError &e) {
+        return e.what();
+    }
+    return "";
+}
+
+// Rotation of rotation vector rv by Rodrigues' formula (the test's own, not Eigen's AngleAxis).
+Eigen::Matrix3d rodrigues(const Eigen::Vector3d &rv)
+{
+    double th = rv.norm();
+    Eigen::Vector3d k = rv / th;
+    Eigen::Matrix3d kx;
+    kx << 0, -k.z(), k.y(), k.z(), 0, -k.x(), -k.y(), k.x(), 0;
+    return Eigen::Matrix3d::Identity() * std::cos(th) + std::sin(th) * kx + (1 - std::cos(th)) * k * k.transpose();
+}
+
+void assert_pose(const Eigen::Isometry3d &got, const Eigen::Vector3d &p, const Eigen::Matrix3d &r)
+{
+    assert_true((got.translation() - p).norm() < 1e-12);
+    assert_true((got.linear() - r).norm() < 1e-12);
+}
+
+void shipped_files_load(void **)
+{
+    for (const char *name : {"carry", "pliers", "rudder", "wrench"}) {
+        std::string path = ks::task_path(name);
+        std::string err = error_of(path);
+        if (!err.empty()) std::printf("%s\n", err.c_str());
+        assert_string_equal(err.c_str(), "");
+        ks::TaskFile t = ks::load_task_for_robot(path);
+        assert_string_equal(t.name.c_str(), name);
+        assert_int_equal(t.start.size(), 13);
+        assert_int_equal(t.task.grasps.size(), 2);
+        assert_int_equal(ks_params_check(&t.sim_params), KS_OK);
+        ks_params fw = t.sim_params;  // the firmware gains in the planner's own check
+        fw.mu = t.firmware.mu;
+        fw.lambda = t.firmware.lambda;
+        fw.net.eta = t.firmware.network_eta;
+        for (float &g : fw.subbase_gain) g = t.firmware.subbase_gain;
+        assert_int_equal(ks_params_check(&fw), KS_OK);
+    }
+}
+
+void base_file_loads(void **)
+{
+    ks::TaskFile t = ks::load_task_for_robot(write_file("base", kBase));
+    assert_int_equal(t.task.frames.size(), 2);
+    assert_true(t.task.frames[1].period == 0.0);  // no motion: a fixed frame
+    Eigen::Matrix3d r;  // quaternion (0.5, 0.5, -0.5, -0.5) worked out by hand
+    r << 0, 0, -1, -1, 0, 0, 0, 1, 0;
+    assert_pose(t.task.target(1, 0.0), Eigen::Vector3d(-0.1, -0.3, 0.001), r);
+    assert_pose(t.task.target(1, 2.0), Eigen::Vector3d(-0.1, -0.3, 0.001), r);
+    assert_pose(t.task.target(0, 0.0), Eigen::Vector3d(0.1, -0.3, 0), rodrigues(Eigen::Vector3d(1.2, -1.2, -1.2)));
+    assert_true(t.firmware.method == KS_METHOD_SUBBASE && t.firmware.network);
+    assert_true(t.firmware.subbase_gain == 0.2f && t.firmware.mu == 0.02f);
+}
+
+struct Broken {
+    const char *what, *from, *to;  // one edit of kBase: the first occurrence of `from` becomes `to`
+    const char *message;            // what() after "<path>: "
+};
+
+const Broken kBroken[] = {
+    {"syntax", "\"duration\": 6.0,", "\"duration\": 6.0",
+     "not valid JSON: parse error at line 15, column 13: syntax error while parsing object - unexpected string literal; "
+     "expected '}'"},
+    {"duplicate", "\"duration\": 6.0,", "\"duration\": 6.0, \"duration\": 7.0,",
+     "duration: key given twice; expected each key once per object"},
+    {"nested duplicate", "\"position\": [-0.1, -0.3, 0.001],", "\"position\": [-0.1, -0.3, 0.001], \"position\": [0, 0, 0],",
+     "ees[1].grasp.position: key given twice; expected each key once per object"},
+    {"unknown key", "\"duration\":", "\"durations\":",
+     "durations: unknown key; expected one of name, description, robot, frames, ees, start, duration, pose_rate, "
+     "reach, sim, firmware"},
+    {"unknown nested key", "{\"frame\": 0, \"grasp\"", "{\"frame\": 0, \"gras\"",
+     "ees[0].gras: unknown key; expected one of frame, grasp"},
+    {"missing key", "\"pose_rate\": 30,", "", "pose_rate: missing; expected a pose rate in (0, 1000] (Hz)"},
+    {"wrong type", "\"duration\": 6.0", "\"duration\": \"6\"", "duration: expected a task duration > 0 (s), got \"6\""},
+    {"out of range", "\"mu\": 0.005", "\"mu\": 1.5", "sim.mu: expected a gain mu in (0, 1), got 1.5"},
+    {"overflow", "[-0.1, -0.3, 0.001]", "[-0.1, -0.3, 1e999]",
+     "ees[1].grasp.position[2]: expected a finite number, got '1e999' (beyond the double range)"},
+    {"beyond float", "\"char_length\": 0.001", "\"char_length\": 1e300",
+     "sim.char_length: expected a characteristic length > 0 (m), got 1e+300 (beyond the float range)"},
+    {"float underflow", "\"char_length\": 0.001", "\"char_length\": 1e-50",
+     "sim.char_length: expected a characteristic length > 0 (m), got 1e-50"},
+    {"element type", "[-0.1, -0.3, 0.001]", "[-0.1, null, 0.001]",
+     "ees[1].grasp.position[1]: expected a finite number, got null"},
+    {"count", "[-0.1, -0.3, 0.001]", "[-0.1, -0.3]",
+     "ees[1].grasp.position: expected a position [x, y, z] (m), got an array of 2 values"},
+    {"start length", "1.2, 1.3]", "1.2]",
+     "start: expected an array of 13 joint positions (the robot's joints, rad), got an array of 12 values"},
+    {"EE count", "\"quaternion\": [0.5, 0.5, -0.5, -0.5]}}", "\"quaternion\": [0.5, 0.5, -0.5, -0.5]}}, {}",
+     "ees: expected an array of 2 EEs (the robot's EE count), got an array of 3 values"},
+    {"frame id", "{\"frame\": 1,", "{\"frame\": 2,", "ees[1].frame: expected an object frame id 0..1, got 2"},
+    {"frame id type", "{\"frame\": 1,", "{\"frame\": 1.0,", "ees[1].frame: expected an object frame id 0..1, got 1.0"},
+    {"quaternion norm", "[0.5, 0.5, -0.5, -0.5]", "[0.5, 0.5, -0.5, 0.5001]",
+     "ees[1].grasp.quaternion: expected a unit quaternion [w, x, y, z] (norm 1 within 1e-6), got norm 1.00005"},
+    {"degrees", "\"rotvec\": [1.2, -1.2, -1.2]", "\"rotvec\": [90, 0, 0]",
+     "ees[0].grasp.rotvec: expected a rotation vector of angle <= pi (rad, not degrees), got angle 90"},
+    {"both rotations", "\"rotvec\": [1.2, -1.2, -1.2]", "\"rotvec\": [1.2, -1.2, -1.2], \"quaternion\": [1, 0, 0, 0]",
+     "ees[0].grasp: expected exactly one of rotvec [rx, ry, rz] (rad) or quaternion [w, x, y, z], got both"},
+    {"no rotation", ", \"quaternion\": [1, 0, 0, 0]}}", "}}",
+     "frames[1].start: expected exactly one of rotvec [rx, ry, rz] (rad) or quaternion [w, x, y, z], got neither"},
+    {"axis norm", "\"axis\": [0, 0, -1]", "\"axis\": [0, 0, -2]",
+     "frames[0].motion.axis: expected a unit axis [x, y, z] (norm 1 within 1e-6), got norm 2"},
+    {"period", "\"period\": 3.0", "\"period\": 0",
+     "frames[0].motion.period: expected a period > 0 (s; leave out motion for a fixed frame), got 0"},
+    {"method", "\"method\": \"subbase\"", "\"method\": \"sub-base\"",
+     "firmware.method: expected a method \"traditional\" or \"subbase\", got \"sub-base\""},
+    {"network flag", "\"network\": true", "\"network\": \"yes\"",
+     "firmware.network: expected true or false (the competitive network on or off), got \"yes\""},
+    {"integer", "\"periods_max\": 20000", "\"periods_max\": 20000.5",
+     "reach.periods_max: expected a period count 1..10000000, got 20000.5"},
+    {"name", "\"name\": \"t\"", "\"name\": \"Carry!\"",
+     "name: expected a name of lower-case letters, digits and _, got \"Carry!\""},
+    {"robot", "\"dual_arm_13\"", "\"dual_arm_14\"",
+     "robot: expected a robot of firmware/robots/ (dual_arm_13, three_arm_15), got \"dual_arm_14\""},
+    {"joint limit", "[0.1, 0.2,", "[7, 0.2,",
+     "start[0]: expected a position within the limits [-6.28319, 6.28319] of joint j1, got 7"},
+    {"network params", "\"sigma\": 1e-5", "\"sigma\": -1e-5", "sim.network.sigma: expected a sigma > 0, got -1e-05"},
+};
+
+void broken_files(void **)
+{
+    const std::string base = kBase;
+    int n = 0, bad = 0;
+    for (const Broken &b : kBroken) {
+        size_t at = base.find(b.from);
+        assert_true(at != std::string::npos);  // the table must edit something
+        std::string text = base;
+        text.replace(at, std::string(b.from).size(), b.to);
+        std::string path = write_file("broken" + std::to_string(n++), text);
+        std::string want = path + ": " + b.message, got = error_of(path);
+        if (got != want) {
+            std::printf("%s:\n  want %s\n  got  %s\n", b.what, want.c_str(), got.c_str());
+            bad++;
+        }
+    }
+    std::printf("broken files: %d of %zu give the expected message\n", n - bad, sizeof kBroken / sizeof *kBroken);
+    assert_int_equal(bad, 0);
+}
+
+void whole_file_errors(void **)
+{
+    std::string missing = g_dir + "/none.json";
+    assert_string_equal(error_of(missing).c_str(), (missing + ": cannot read: No such file or directory").c_str());
+    std::string arr = write_file("array", "[1, 2]");
+    assert_string_equal(error_of(arr).c_str(), (arr + ": expected a task object (docs/tasks.md), got an array of 2 values").c_str());
+    // sizes given by the caller instead of the robot
+    std::string base = write_file("sizes", kBase);
+    try {
+        ks::load_task_file(base, 7, 2);
+        fail_msg("7 joints accepted");
+    } catch (const ks::TaskFileError &e) {
+        assert_string_equal(e.what(), (base + ": start: expected an array of 7 joint positions (the robot's joints, rad), "
+                                              "got an array of 13 values").c_str());
+    }
+}
+
+// tools/sim/scenarios.cpp before the task files: carry = dual_arm_task("carry", 5.0, centre, t1, t2, grasp)
+void carry_equals_old_values(void **)
+{
+    ks::TaskFile t = ks::load_task_for_robot(ks::task_path("carry"));
+    assert_string_equal(t.robot.c_str(), "dual_arm_13");
+    const ks_params &p = t.sim_params;
+    assert_true(p.mu == 0.005f && p.lambda == 0.01f && p.dt == 0.05f && p.char_length == 1e-3f);
+    for (float g : p.subbase_gain) assert_true(g == 5.0f);
+    assert_true(p.net.eta == 0.03f && p.net.c == 2.0f && p.net.sigma == 1e-5f && p.net.delta == 1e-5f);
+    assert_true(t.reach_periods_max == 20000 && t.reach_tol == 1e-3f && t.task.duration == 10.0 && t.rate_hz == 30.0);
+    // start: the grasp posture, 0.1 rad away on every joint, alternating sign, in float as before
+    const float grasp[13] = {-2.0f, 1.97f, 0.0f, -1.76f, -0.01f, 0.22f, 0.01f, -0.33f, 0.01f, 0.47f, 0.0f, 2.58f, -3.14f};
+    for (int j = 0; j < 13; j++) assert_true(t.start[size_t(j)] == grasp[j] + ((j % 2) ? -0.1f : 0.1f));
+    assert_int_equal(t.task.frames.size(), 1);
+    const ks::FrameMotion &f = t.task.frames[0];
+    assert_pose(f.start, Eigen::Vector3d(-1.5e-3, -342.7e-3, -0.85e-3), Eigen::Matrix3d::Identity());
+    assert_true(f.period == 5.0 && std::fabs(f.rot_rate - 0.0005 / 0.05) < 1e-15);
+    assert_true((f.axis - Eigen::Vector3d(0, 0, -1)).norm() == 0.0);
+    assert_true((f.lin_vel - Eigen::Vector3d(0.15e-3 / 0.05, 0, 0)).norm() < 1e-15);
+    const Eigen::Matrix3d rg = rodrigues(Eigen::Vector3d(1.2092, -1.2092, -1.2092));
+    assert_true(t.task.grasps[0].frame == 0 && t.task.grasps[1].frame == 0);
+    assert_pose(t.task.target(0, 0.0), Eigen::Vector3d(115.841e-3, -342.7e-3, -0.85e-3), rg);
+    assert_pose(t.task.target(1, 0.0), Eigen::Vector3d(-118.841e-3, -342.7e-3, -0.85e-3), rg);
+}
+
+// The other two paper tasks' starts: the same float arithmetic as before, where the files carry digits
+// like 3.2199998.
+void paper_starts_equal_old_values(void **)
+{
+    const float pliers[13] = {-2.64f, -2.92f, 0.0f, -2.31f, 0.01f, 0.01f, -0.01f, -1.13f, -0.03f, 1.48f, 0.0f, 1.72f, 3.12f};
+    const float rudder[13] = {-1.68f, 0.94f, -0.89f, -0.69f, 1.68f, -0.62f, -1.02f, 0.22f, -0.01f, 0.18f, 0.0f, 2.64f, 3.14f};
+    ks::TaskFile tp = ks::load_task_for_robot(ks::task_path("pliers"));
+    ks::TaskFile tr = ks::load_task_for_robot(ks::task_path("rudder"));
+    for (int j = 0; j < 13; j++) {
+        float d = (j % 2) ? -0.1f : 0.1f;
+        assert_true(tp.start[size_t(j)] == pliers[j] + d);
+        assert_true(tr.start[size_t(j)] == rudder[j] + d);
+    }
+    assert_true(tp.task.grasps[0].frame == 0 && tp.task.grasps[1].frame == 1);  // one handle each
+    assert_true(tp.task.frames[0].axis.z() == -1.0 && tp.task.frames[1].axis.z() == 1.0);
+}
+
+}  // namespace
+
+int main(void)
+{
+    char tmpl[] = "/tmp/ks-taskfile-XXXXXX";
+    if (!mkdtemp(tmpl)) return 1;
+    g_dir = tmpl;
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(shipped_files_load),   cmocka_unit_test(base_file_loads),
+        cmocka_unit_test(broken_files),         cmocka_unit_test(whole_file_errors),
+        cmocka_unit_test(carry_equals_old_values), cmocka_unit_test(paper_starts_equal_old_values),
+    };
+    int rc = cmocka_run_group_tests(tests, nullptr, nullptr);
+    std::string rm = "rm -rf " + g_dir;
+    if (std::system(rm.c_str()) != 0) return 1;
+    return rc;
+}
