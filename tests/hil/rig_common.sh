@@ -12,11 +12,12 @@ rig_start() {
   local start
   start=$("$LINKSEND" --task carry --print-start) || hil_fail "linksend --print-start failed"
   # real-time priorities, as on a real controller: the drives (hardware, in reality) above the
-  # firmware loop, both above the sender and candump, so a busy TCG guest delays them least
+  # firmware loop above the sender (the host, in reality), all above candump, so a busy TCG guest
+  # delays the loop least and never starves the pose stream
   hil_start drives chrt -f 60 "$JOINTSIM" --can "$CAN" --robot dual_arm_13 --start "$start" "$@"
   hil_start fw chrt -f 50 "$FW" --can "$CAN" --robot dual_arm_13 --rate 100
   hil_check "firmware configured the drives (READY)" hil_wait_log fw 'state ready' 30
-  hil_start sender "$LINKSEND" --can "$CAN" --task carry --duration 90 --results "$OUT/linksend.json"
+  hil_start sender chrt -f 40 "$LINKSEND" --can "$CAN" --task carry --duration 90 --results "$OUT/linksend.json"
   hil_check "planner running (RUN)" hil_wait_log sender 'state run' 20
 }
 

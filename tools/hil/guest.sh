@@ -27,6 +27,9 @@ setup() {
   modprobe -a vcan can-raw slcan can-gw || return 1
   ip link set lo multicast on || return 1
   ip route add 224.0.0.0/4 dev lo || return 1
+  # large socket buffers: LCM over UDP (publishers' bursts, lcm-logger, gateway) rides out a busy guest
+  sysctl -q -w net.core.rmem_max=16777216 net.core.rmem_default=8388608 \
+    net.core.wmem_max=16777216 net.core.wmem_default=8388608 || return 1
   ip route show dev lo
 }
 if ! setup >"$setup_log" 2>&1; then

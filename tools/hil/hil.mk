@@ -8,8 +8,10 @@
 # your component's .mk; those are all included before this file and before tests/).
 # make test runs them too (tests/hil/test_rig.sh), in the same single boot as the rig's self-tests.
 # reach, silent_drive, malformed: issue 3's scenarios (a), (b), (c) on dual_arm_13 (tests/hil/rig_common.sh)
-HIL_SCENARIOS := smoke reach silent_drive malformed $(filter-out smoke reach silent_drive malformed,$(HIL_SCENARIOS))
-HIL_DEPS += $(JOINTSIM) $(FW_POSIX) $(LINKSEND) $(BUSCHECK)
+# lcm_TASK: issue 4's LCM scenarios, task generator -> gateway -> firmware (tests/hil/lcm_common.sh)
+HIL_OWN := smoke reach silent_drive malformed lcm_carry lcm_pliers lcm_rudder lcm_wrench
+HIL_SCENARIOS := $(HIL_OWN) $(filter-out $(HIL_OWN),$(HIL_SCENARIOS))
+HIL_DEPS += $(JOINTSIM) $(FW_POSIX) $(LINKSEND) $(BUSCHECK) $(GATEWAY) $(TASKGEN) $(LCMTYPES_PY)
 HIL_RUN := tools/hil/run
 
 .PHONY: hil hil-kernel

@@ -1,0 +1,51 @@
+# Shared by the LCM rig scenarios lcm_<task>.sh: task generator -> LCM -> gateway -> CAN -> posix
+# firmware -> simulated drives for dual_arm_13, lcm-logger recording everything. Sourced after
+# tools/hil/lib.sh. Judged by tests/hil/lcm_judge.py from the LCM log and kinsync-buscheck from the
+# candump log; the limits per task are in tests/hil/lcm_limits.json (derivation: docs/rig.md).
+bin=$BUILD/rel
+REACH_S=15   # static poses first: the reach to the initial grasp
+
+task_field() {   # task_field FILE KEY: a top-level field of a task file, numbers joined by commas
+  python3 -c 'import json, sys; v = json.load(open(sys.argv[1]))[sys.argv[2]]
+print(",".join(repr(float(x)) for x in v) if isinstance(v, list) else v)' "$1" "$2"
+}
+
+# rig_lcm_task TASK: runs host/tasks/TASK.json end to end and judges it.
+rig_lcm_task() {
+  local task=$1 file=$REPO/host/tasks/$1.json start duration
+  start=$(task_field "$file" start) || hil_fail "cannot read the start configuration of $file"
+  duration=$(task_field "$file" duration) || hil_fail "cannot read the duration of $file"
+  # the log goes to the guest's tmpfs while it runs (as candump's does), then to $OUT
+  local lcmlog=${CANDUMP%/*}/$HIL_SCENARIO.lcmlog
+  hil_start logger lcm-logger -f "$lcmlog"
+  # real-time priorities as in rig_common.sh: drives, firmware, gateway, generator
+  hil_start drives chrt -f 60 "$bin/tools/jointsim/kinsync-jointsim" --can "$CAN" --robot dual_arm_13 --start "$start"
+  # the gateway before the firmware: no backlog of firmware frames, so no burst of LCM messages
+  hil_start gateway chrt -f 45 "$bin/host/gateway/kinsync-gateway" --can "$CAN" --robot dual_arm_13 --task "$file" --autostart
+  hil_check "gateway up" hil_wait_log gateway 'waiting for FW_STATUS' 20
+  hil_start fw chrt -f 50 "$bin/firmware/port/posix/kinsync-fw" --can "$CAN" --robot dual_arm_13 --rate 100
+  hil_check "firmware configured the drives (READY)" hil_wait_log fw 'state ready' 30
+  # the generator would outlive the run by 20 s: the firmware is stopped while poses still flow
+  local run_s
+  run_s=$(awk -v r="$REACH_S" -v d="$duration" 'BEGIN { print r + d + 0.5 }')
+  hil_start taskgen chrt -f 40 "$bin/host/taskgen/kinsync-taskgen" --task "$file" --hold "$REACH_S" \
+    --duration "$(awk -v d="$duration" 'BEGIN { print d + 20 }')"
+  sleep "$run_s"
+  hil_stop fw 5
+  hil_stop taskgen 5
+  hil_stop gateway 5
+  hil_stop drives 5
+  sleep 0.5   # the logger writes the last messages
+  hil_stop logger 5
+  mv "$lcmlog" "$OUT/run.lcmlog" || hil_fail "no LCM log written"
+  "$bin/tools/buscheck/kinsync-buscheck" --log "$CANDUMP" --task "$task" --out "$OUT/buscheck.json" >"$OUT/buscheck.log" 2>&1
+  local bus=$?
+  [ -s "$OUT/buscheck.json" ] && hil_result bus "$(cat "$OUT/buscheck.json")"
+  [ $bus -eq 0 ] || hil_fail "buscheck: $(grep FAIL "$OUT/buscheck.log" | head -3 | tr '\n' ';')"
+  python3 "$REPO/tests/hil/lcm_judge.py" "$OUT/run.lcmlog" "$task" --build "$BUILD" --json "$OUT/lcm.json" \
+    >"$OUT/judge.log" 2>&1
+  local rc=$?
+  [ -s "$OUT/lcm.json" ] && hil_result lcm "$(cat "$OUT/lcm.json")"
+  [ $rc -eq 0 ] || hil_fail "lcm_judge: $(grep FAIL "$OUT/judge.log" | head -3 | tr '\n' ';')"
+  echo "ok: lcm_judge"
+}
