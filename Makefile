@@ -60,12 +60,9 @@ include tests/tests.mk
 all: $(ALL_TARGETS)
 	@$(MAKE_SIZE_REPORT)
 
-# The paper's scenarios on the planner core, all four combinations, plus carry with lagging joints.
-demo: $(SIM) | $(DEPS_STAMP)
-	$(SIM) --out $(BUILD)/sim
-	$(SIM) --scenario carry --combination subbase+network --joints lag --out $(BUILD)/sim
-	$(PYTHON) tools/report/sim_report.py $(BUILD)/sim $(BUILD)/report
-	@echo "demo: open $(BUILD)/report/index.html (numbers: $(BUILD)/report/reproduction.json)"
+# The carry task end to end on the rig (LCM -> gateway -> CAN -> firmware -> drives) and its report.
+demo: $(HIL_DEPS) | $(DEPS_STAMP)
+	BUILD=$(BUILD) tools/demo/demo.sh
 
 deps:
 	tools/deps/install.sh
