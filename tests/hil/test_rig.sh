@@ -2,7 +2,8 @@
 # The rig for real: ONE guest boot runs every scenario of $HIL_SCENARIOS (make exports it;
 # default smoke) and the rig's self-tests fail_selftest (exits 1) and hang_selftest (outlives its
 # 3 s limit) as expected failures, into $BUILD/hil/. Checks the exit status and summary.json:
-# every scenario passed, smoke's frames all seen, the self-tests failed for their own reasons.
+# every scenario passed, smoke's frames all seen, the LCM scenarios' logs decoded by the Java classes
+# lcm-spy loads (tools/spy/logcheck.sh), the self-tests failed for their own reasons.
 # (That a failing scenario makes tools/hil/run exit 1 is checked by test_runner.sh.)
 set -u
 cd "$(dirname "$0")/../.." || exit 1
@@ -42,6 +43,15 @@ if "smoke" in names:
     check(r.get("cansend_frame_seen") is True and r.get("lcm_route") is True, "smoke: cansend frame seen, LCM route on lo")
     with open(os.path.join(out, "smoke", "candump.log")) as f:
         check(sum(1 for line in f if "#" in line) == 21, "smoke: candump.log holds the 21 frames")
+# the LCM scenarios' logs, decoded by the Java classes lcm-spy loads (tools/spy/logcheck.sh)
+import subprocess
+for n in names:
+    log = os.path.join(out, n, "run.lcmlog")
+    if n.startswith("lcm_"):
+        r = subprocess.run(["tools/spy/logcheck.sh", "--log", log, "--json", os.path.join(out, n, "logcheck.json"),
+                            "--require", "OBJECT_POSES,PLANNER_STATUS,EE_STATE,JOINT_STATE"],
+                           capture_output=True, text=True)
+        check(r.returncode == 0, f"{n}: the Java classes decode the LCM log, nothing lost ({r.stdout.strip().splitlines()[-1:]})")
 f = s["fail_selftest"]
 check(f["result"] == "fail" and f["exit_status"] == 1 and f["as_expected"], "fail_selftest failed with exit status 1")
 check((f["reason"] or "").startswith("deliberate failure"), f"fail_selftest reason is its own ({f['reason']})")
