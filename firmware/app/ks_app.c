@@ -12,6 +12,7 @@ void ks_app_config_default(ks_app_config *c, const ks_model *model, uint32_t per
     c->model = model;
     ks_params_default(&c->params);
     c->params.mu = 0.02f;
+    c->params.lambda = 1e-4f; /* damping (1 cm)^2: 0.01 damps the arms' position rows (singular values ~0.3 m) into mm lags */
     c->params.dt = (float)period_us * 1e-6f;
     c->period_us = period_us;
     c->tpdo_deadline_us = period_us * 6u / 10u;

@@ -66,7 +66,7 @@ typedef struct {
     ks_app_counters n;
 } ks_app;
 
-/* Defaults for model at period_us: planner defaults with mu 0.02, 60 % deadline, HOLD after 3 silent
+/* Defaults for model at period_us: planner defaults with mu 0.02 and lambda 1e-4, 60 % deadline, HOLD after 3 silent
  * periods, poses stale after 200 ms or faster than 1 m/s / 3 rad/s, heartbeats every 100 ms. */
 void ks_app_config_default(ks_app_config *c, const ks_model *model, uint32_t period_us);
 
