@@ -20,15 +20,17 @@ rig_lcm_task() {
   hil_start logger lcm-logger -f "$lcmlog"
   # real-time priorities as in rig_common.sh: drives, firmware, gateway, generator
   hil_start drives chrt -f 60 "$bin/tools/jointsim/kinsync-jointsim" --can "$CAN" --robot dual_arm_13 --start "$start"
-  # the gateway before the firmware: no backlog of firmware frames, so no burst of LCM messages
-  hil_start gateway chrt -f 45 "$bin/host/gateway/kinsync-gateway" --can "$CAN" --robot dual_arm_13 --task "$file" --autostart
+  # the gateway before the firmware: no backlog of firmware frames, so no burst of LCM messages.
+  # LCM publishers stay on one CPU (taskset): loopback delivers a datagram through the sending CPU's
+  # queue, so a publisher that migrates between CPUs can have its messages logged out of order.
+  hil_start gateway taskset -c 0 chrt -f 45 "$bin/host/gateway/kinsync-gateway" --can "$CAN" --robot dual_arm_13 --task "$file" --autostart
   hil_check "gateway up" hil_wait_log gateway 'waiting for FW_STATUS' 20
   hil_start fw chrt -f 50 "$bin/firmware/port/posix/kinsync-fw" --can "$CAN" --robot dual_arm_13 --rate 100
   hil_check "firmware configured the drives (READY)" hil_wait_log fw 'state ready' 30
   # the generator would outlive the run by 20 s: the firmware is stopped while poses still flow
   local run_s
   run_s=$(awk -v r="$REACH_S" -v d="$duration" 'BEGIN { print r + d + 0.5 }')
-  hil_start taskgen chrt -f 40 "$bin/host/taskgen/kinsync-taskgen" --task "$file" --hold "$REACH_S" \
+  hil_start taskgen taskset -c 0 chrt -f 40 "$bin/host/taskgen/kinsync-taskgen" --task "$file" --hold "$REACH_S" \
     --duration "$(awk -v d="$duration" 'BEGIN { print d + 20 }')"
   sleep "$run_s"
   hil_stop fw 5

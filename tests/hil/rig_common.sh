@@ -26,11 +26,11 @@ rig_start() {
 rig_wait_errors() {
   local bound=$1 limit=$2 i
   for ((i = 0; i < limit; i++)); do
-    tail -n1 "$OUT/sender.log" | awk -v b="$bound" '/state run .* errors/ {
+    tail -n1 "$(hil_log sender)" | awk -v b="$bound" '/state run .* errors/ {
         ok = NF > 8; for (k = 9; k <= NF; k++) if ($k + 0 >= b) ok = 0; exit !ok } { exit 1 }' && return 0
     sleep 1
   done
-  echo "rig_wait_errors: errors not below $bound after $limit s: $(tail -n1 "$OUT/sender.log")"
+  echo "rig_wait_errors: errors not below $bound after $limit s: $(tail -n1 "$(hil_log sender)")"
   return 0
 }
 

@@ -41,8 +41,9 @@ if "smoke" in names:
     r = s["smoke"]["results"]
     check(r.get("frames_sent") == 21 and r.get("frames_seen") == 21, f"smoke: 21 frames sent and seen ({r})")
     check(r.get("cansend_frame_seen") is True and r.get("lcm_route") is True, "smoke: cansend frame seen, LCM route on lo")
-    with open(os.path.join(out, "smoke", "candump.log")) as f:
-        check(sum(1 for line in f if "#" in line) == 21, "smoke: candump.log holds the 21 frames")
+    dump = os.path.join(out, "smoke", "candump.log")
+    lines = open(dump).readlines() if os.path.isfile(dump) else []
+    check(sum(1 for line in lines if "#" in line) == 21, "smoke: candump.log holds the 21 frames")
 # the LCM scenarios' logs, decoded by the Java classes lcm-spy loads (tools/spy/logcheck.sh)
 import subprocess
 for n in names:

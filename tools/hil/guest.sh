@@ -28,8 +28,10 @@ setup() {
   ip link set lo multicast on || return 1
   ip route add 224.0.0.0/4 dev lo || return 1
   # large socket buffers: LCM over UDP (publishers' bursts, lcm-logger, gateway) rides out a busy guest
-  sysctl -q -w net.core.rmem_max=16777216 net.core.rmem_default=8388608 \
-    net.core.wmem_max=16777216 net.core.wmem_default=8388608 || return 1
+  local k v
+  for k in rmem_max:16777216 rmem_default:8388608 wmem_max:16777216 wmem_default:8388608; do
+    v=${k#*:}; echo "$v" >"/proc/sys/net/core/${k%:*}" || return 1
+  done
   ip route show dev lo
 }
 if ! setup >"$setup_log" 2>&1; then

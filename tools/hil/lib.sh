@@ -9,12 +9,13 @@
 #   BUILD  build folder (read-only in the guest): run the binaries under it
 # and the working directory is $REPO. Exit 0 = pass, anything else = fail.
 #
-#   hil_start NAME CMD...     start CMD in the background, output to $OUT/NAME.log
-#   hil_run NAME CMD...       run CMD in the foreground, output to $OUT/NAME.log; returns its status
+#   hil_start NAME CMD...     start CMD in the background, output to $(hil_log NAME) (tmpfs; copied
+#                             to $OUT/NAME.log when the script exits)
+#   hil_run NAME CMD...       run CMD in the foreground, output to $(hil_log NAME); returns its status
 #   hil_wait NAME [S]         wait (up to S s, default 30) for NAME to exit; returns its status (124: still running)
 #   hil_stop NAME [S]         SIGTERM, then SIGKILL after S s (default 5); returns its status (143 = died of SIGTERM)
 #   hil_running NAME          true while NAME runs
-#   hil_wait_log NAME ERE [S] wait (default 10 s) until $OUT/NAME.log has a line matching ERE
+#   hil_wait_log NAME ERE [S] wait (default 10 s) until NAME's log has a line matching ERE
 #   hil_frames [ERE]          frames in $CANDUMP so far (matching ERE, e.g. ' 123#')
 #   hil_wait_frames N [ERE] [S]  wait (default 10 s) until hil_frames [ERE] >= N
 #   hil_result KEY VALUE      record a result in $OUT/results.json (VALUE: kept as JSON when it is
@@ -28,6 +29,11 @@
 : "${OUT:?OUT not set: scenarios run under tools/hil/run}"
 : "${CAN:=vcan0}"
 : "${CANDUMP:=$OUT/candump.log}"
+# Process logs go to a folder next to $CANDUMP (the guest's tmpfs: a process writing its log over
+# 9p can stall long enough to miss a control period) and are copied to $OUT when the script exits.
+HIL_LOGS=${CANDUMP%/*}/${HIL_SCENARIO:-scenario}.logs
+mkdir -p "$HIL_LOGS"
+hil_log() { echo "$HIL_LOGS/$1.log"; }   # hil_log NAME: where NAME's output is while the script runs
 declare -A _hil_pid=()
 
 _hil_alive() {   # PID is running (a zombie counts as gone)
@@ -39,7 +45,7 @@ _hil_alive() {   # PID is running (a zombie counts as gone)
 
 hil_start() {
   local name=$1; shift
-  "$@" >"$OUT/$name.log" 2>&1 </dev/null &
+  "$@" >"$(hil_log "$name")" 2>&1 </dev/null &
   _hil_pid[$name]=$!
   echo "hil_start $name (pid $!): $*"
 }
@@ -47,7 +53,7 @@ hil_start() {
 hil_run() {
   local name=$1; shift
   echo "hil_run $name: $*"
-  "$@" >"$OUT/$name.log" 2>&1 </dev/null
+  "$@" >"$(hil_log "$name")" 2>&1 </dev/null
 }
 
 hil_running() {
@@ -90,7 +96,7 @@ hil_stop() {
 hil_wait_log() {
   local name=$1 re=$2 limit=${3:-10} i
   for ((i = 0; i <= limit * 10; i++)); do
-    grep -Eq -- "$re" "$OUT/$name.log" 2>/dev/null && return 0
+    grep -Eq -- "$re" "$(hil_log "$name")" 2>/dev/null && return 0
     sleep 0.1
   done
   echo "hil_wait_log $name: no line matching '$re' after ${limit} s" >&2
@@ -171,6 +177,7 @@ _hil_cleanup() {
   for name in "${!_hil_pid[@]}"; do
     hil_running "$name" && hil_stop "$name" 3 >/dev/null
   done
+  cp "$HIL_LOGS"/*.log "$OUT"/ 2>/dev/null && rm -rf "$HIL_LOGS"
   return 0
 }
 trap '_hil_cleanup 2>/dev/null' EXIT
