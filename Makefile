@@ -41,6 +41,7 @@ include firmware/canopen/canopen.mk
 include firmware/link/link.mk
 include firmware/app/app.mk
 include firmware/port/posix/posix.mk
+include firmware/port/slcan/slcan.mk
 include tools/sim/sim.mk
 include host/taskgen/taskgen.mk
 include host/gateway/gateway.mk
