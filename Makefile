@@ -42,6 +42,7 @@ include firmware/link/link.mk
 include firmware/app/app.mk
 include firmware/port/posix/posix.mk
 include firmware/port/slcan/slcan.mk
+include firmware/port/stm32f4/stm32f4.mk
 include tools/sim/sim.mk
 include host/taskgen/taskgen.mk
 include host/gateway/gateway.mk
