@@ -1,5 +1,5 @@
-# firmware/port/stm32f4: the STM32F405 port (issue 6); for now the bxCAN bit timing, host-tested
-# and cross-built for the Cortex-M4F.
+# firmware/port/stm32f4: the STM32F405 port (issue 6); for now the bxCAN bit timing and the frame
+# ring between interrupts and the loop, host-tested and cross-built for the Cortex-M4F.
 STM32F4_SRC := $(wildcard firmware/port/stm32f4/*.c)
 INCLUDES += -Ifirmware/port/stm32f4
 
