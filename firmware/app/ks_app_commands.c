@@ -81,9 +81,8 @@ static int start(ks_app *a)
 static bool needs_configure(const ks_app *a)
 {
     for (int j = 0; j < a->co.n_drives; j++) {
-        const ks_co_drive *d = &a->co.drive[j];
-        if (d->rebooted || d->heartbeat_lost || (d->operational_seen && d->nmt_state != KS_NMT_STATE_OPERATIONAL))
-            return true;
+        ks_co_fault f = ks_co_drive_fault(&a->co.drive[j]);
+        if (f == KS_CO_FAULT_HEARTBEAT_LOST || f == KS_CO_FAULT_NOT_OPERATIONAL) return true;
     }
     return false;
 }
