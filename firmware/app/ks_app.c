@@ -238,13 +238,15 @@ void ks_app_poll(ks_app *a, uint32_t now_us)
 
 uint32_t ks_app_next_wakeup(const ks_app *a, uint32_t now_us)
 {
+    /* SDO exchanges (start-up configuration) time out and retry in milliseconds */
+    uint32_t step = a->co.cfg == KS_CO_CFG_RUNNING ? 1000u : a->cfg.period_us;
     if (a->synced && !a->planned) {
         uint32_t since = now_us - a->sync_us;
         if (since >= a->cfg.tpdo_deadline_us) return 0;
         uint32_t left = a->cfg.tpdo_deadline_us - since;
-        return left < 1000u ? left : 1000u;
+        return left < step ? left : step;
     }
-    return 1000u;
+    return step;
 }
 
 void ks_app_shutdown(ks_app *a, uint32_t now_us)

@@ -82,7 +82,9 @@ void ks_app_on_frame(ks_app *a, const ks_can_frame *f, uint32_t now_us);
 /* Time step between frames: SDO timeouts, heartbeat supervision, the feedback deadline. */
 void ks_app_poll(ks_app *a, uint32_t now_us);
 
-/* Microseconds from now until ks_app_poll is next needed (at most 1 ms). */
+/* Microseconds from now until ks_app_poll is next needed: at most 1 ms while the drives are being
+ * configured (SDO timeouts), else the feedback deadline or at most one period (heartbeat supervision
+ * needs no finer step). */
 uint32_t ks_app_next_wakeup(const ks_app *a, uint32_t now_us);
 
 /* Leaves the drives safe: operation disabled holding position, then NMT pre-operational. */

@@ -44,6 +44,7 @@ struct Counters {
     int64_t commands_sent = 0;   // COMMAND messages forwarded as LINK_COMMAND
     int64_t task_uploads = 0;    // task setups sent
     int64_t autostarts = 0;      // START commands sent by --autostart
+    int64_t publish_failed = 0;  // messages LCM refused to publish (a full socket buffer, no route)
 
     int64_t &operator[](Reject r) { return rejects[static_cast<size_t>(r)]; }
     int64_t operator[](Reject r) const { return rejects[static_cast<size_t>(r)]; }

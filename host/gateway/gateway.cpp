@@ -140,7 +140,7 @@ void Gateway::publish(const char *channel, Msg &m, int32_t &seq)
 {
     m.seq = seq++;
     const std::vector<uint8_t> bytes = lcm_encode(m);
-    if (!bytes.empty()) io_.publish(channel, bytes);
+    if (!bytes.empty() && !io_.publish(channel, bytes)) n_.publish_failed++;
 }
 
 std::string Gateway::status_line() const
@@ -156,11 +156,12 @@ std::string Gateway::status_line() const
     char b[1024];
     std::snprintf(b, sizeof b,
                   "kinsync-gateway: %s | can rx %lld tx %lld rejects %lld | poses msgs %lld sent %lld gaps %lld | "
-                  "lcm rejects %lld | commands %lld | uploads %lld | %s | rejects: %s",
+                  "lcm rejects %lld publish failed %lld | commands %lld | uploads %lld | %s | rejects: %s",
                   fw, static_cast<long long>(n_.can_rx), static_cast<long long>(n_.can_tx),
                   static_cast<long long>(n_.can_rejects()), static_cast<long long>(n_.pose_msgs),
                   static_cast<long long>(n_.poses_sent), static_cast<long long>(n_.pose_seq_gaps),
-                  static_cast<long long>(n_.lcm_rejects()), static_cast<long long>(n_.commands_sent),
+                  static_cast<long long>(n_.lcm_rejects()), static_cast<long long>(n_.publish_failed),
+                  static_cast<long long>(n_.commands_sent),
                   static_cast<long long>(n_.task_uploads), clk, n_.rejects_summary().c_str());
     return b;
 }

@@ -39,7 +39,8 @@ struct GatewayConfig {
 
 struct GatewayIo {
     std::function<bool(const ks_can_frame &)> send_can;  // false: the bus refused it for now (retried)
-    std::function<void(const char *channel, const std::vector<uint8_t> &bytes)> publish;
+    // false: LCM refused the message (counted; its seq number stays a gap for the subscribers)
+    std::function<bool(const char *channel, const std::vector<uint8_t> &bytes)> publish;
     std::function<void(const std::string &line)> log;    // one line for people (stderr)
 };
 

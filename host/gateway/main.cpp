@@ -19,6 +19,7 @@
 #include "task_file.hpp"
 
 extern "C" {
+#include "lock_memory.h"
 #include "socketcan.h"
 }
 
@@ -84,8 +85,9 @@ int main(int argc, char **argv)
         return fail(2, cfg.task.path + ": robot: the task is for robot '" + cfg.task.robot + "', not --robot " + o.robot->name);
 
     char why[256];
-    const int fd = ks_socketcan_open(o.can.c_str(), why, sizeof why);
-    if (fd < 0) return fail(1, why);
+    ks_lock_memory(kProg);
+    static ks_socketcan bus;
+    if (ks_socketcan_open(&bus, o.can.c_str(), why, sizeof why) != 0) return fail(1, why);
 
     const char *env_url = std::getenv("LCM_DEFAULT_URL");
     const std::string url = !o.lcm_url.empty() ? o.lcm_url : (env_url && *env_url) ? env_url : kLcmDefault;
@@ -104,9 +106,9 @@ int main(int argc, char **argv)
     }
 
     ks::gw::GatewayIo io;
-    io.send_can = [fd](const ks_can_frame &f) { return ks_socketcan_send(fd, &f) == 0; };
+    io.send_can = [](const ks_can_frame &f) { return ks_socketcan_send(&bus, &f) == 0; };
     io.publish = [&lcm](const char *channel, const std::vector<uint8_t> &b) {
-        lcm.publish(channel, b.data(), static_cast<unsigned>(b.size()));
+        return lcm.publish(channel, b.data(), static_cast<unsigned>(b.size())) == 0;
     };
     io.log = [](const std::string &line) { std::fprintf(stderr, "%s\n", line.c_str()); };
     std::unique_ptr<ks::gw::Gateway> gw;
@@ -128,7 +130,7 @@ int main(int argc, char **argv)
                  o.can.c_str(), url.c_str(), o.autostart ? ", --autostart" : "");
 
     int status = 0;
-    pollfd p[2] = {{fd, POLLIN, 0}, {lcm.getFileno(), POLLIN, 0}};
+    pollfd p[2] = {{bus.fd, POLLIN, 0}, {lcm.getFileno(), POLLIN, 0}};
     while (!stop_requested) {
         const int r = poll(p, 2, gw->tx_pending() ? 1 : 50);
         if (r < 0 && errno != EINTR) {
@@ -143,7 +145,7 @@ int main(int argc, char **argv)
         }
         ks_can_frame f;
         int got;
-        while ((got = ks_socketcan_recv(fd, &f)) == 1) gw->on_can(f, mono_us());
+        while ((got = ks_socketcan_recv(&bus, &f)) == 1) gw->on_can(f, mono_us());
         if (got < 0) {
             std::fprintf(stderr, "%s: error: reading %s failed: %s (interface down?)\n", kProg, o.can.c_str(), std::strerror(errno));
             status = 1;
@@ -153,6 +155,6 @@ int main(int argc, char **argv)
         gw->tick(mono_us());
     }
     if (status == 0) std::fprintf(stderr, "%s: stopping\n%s\n", kProg, gw->status_line().c_str());
-    close(fd);
+    ks_socketcan_close(&bus);
     return status;
 }

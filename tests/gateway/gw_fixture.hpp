@@ -59,6 +59,7 @@ struct Capture {
     std::vector<std::pair<std::string, std::vector<uint8_t>>> published;
     std::vector<std::string> log;
     int accept = -1;  // frames the bus takes before it refuses (-1: all)
+    bool publish_ok = true;  // what LCM answers to a publish
 
     ks::gw::GatewayIo io()
     {
@@ -69,7 +70,10 @@ struct Capture {
             sent.push_back(f);
             return true;
         };
-        io.publish = [this](const char *ch, const std::vector<uint8_t> &b) { published.emplace_back(ch, b); };
+        io.publish = [this](const char *ch, const std::vector<uint8_t> &b) {
+            published.emplace_back(ch, b);
+            return publish_ok;
+        };
         io.log = [this](const std::string &l) { log.push_back(l); };
         return io;
     }

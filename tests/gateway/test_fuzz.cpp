@@ -51,6 +51,7 @@ struct Checker {
             else if (ch == "EE_STATE") check<kinsync::ks_ee_state_t>(ch, b);
             else if (ch == "FAULTS") check<kinsync::ks_fault_t>(ch, b);
             else bad++;
+            return true;
         };
         return io;
     }

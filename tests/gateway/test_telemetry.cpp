@@ -96,6 +96,26 @@ void test_gateway_counters_in_status(void **)
     const std::string line = g.status_line();
     assert_non_null(strstr(line.c_str(), "fw ready reason none task ready"));
     assert_non_null(strstr(line.c_str(), "rejects: can_unknown_id 1, lcm_decode 1"));
+    assert_non_null(strstr(line.c_str(), "publish failed 0 |"));
+}
+
+// A message LCM refuses is counted, and the next one still takes the next seq number (the gap tells
+// the subscribers a message is missing).
+void test_publish_failure_counted(void **)
+{
+    gwt::Capture cap;
+    ks::gw::Gateway g(gwt::config(), cap.io());
+    g.on_can(gwt::status_frame(KS_LINK_STATE_READY, true, 0), H);
+    cap.publish_ok = false;
+    g.on_can(gwt::status_frame(KS_LINK_STATE_READY, true, 10000), H + 10000);
+    cap.publish_ok = true;
+    g.on_can(gwt::status_frame(KS_LINK_STATE_READY, true, 20000), H + 20000);
+    g.on_can(gwt::status_frame(KS_LINK_STATE_READY, true, 30000), H + 30000);
+    const auto m = cap.take<kinsync::ks_planner_status_t>("PLANNER_STATUS");
+    assert_int_equal(m.size(), 3);  // the capture keeps what was offered, refused or not
+    assert_int_equal(m[1].seq, 1);
+    assert_int_equal(m[2].seq, 2);
+    assert_non_null(strstr(g.status_line().c_str(), "publish failed 1 |"));
 }
 
 void test_faults(void **)
@@ -146,6 +166,7 @@ int main()
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_planner_status_per_period),
         cmocka_unit_test(test_gateway_counters_in_status),
+        cmocka_unit_test(test_publish_failure_counted),
         cmocka_unit_test(test_faults),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);

@@ -2,7 +2,7 @@
 # firmware -> simulated drives for dual_arm_13, lcm-logger recording everything. Sourced after
 # tools/hil/lib.sh. Judged by tests/hil/lcm_judge.py from the LCM log and kinsync-buscheck from the
 # candump log; the limits per task are in tests/hil/lcm_limits.json (derivation: docs/rig.md).
-bin=$BUILD/rel
+. "$REPO/tests/hil/rig_common.sh"
 REACH_S=15   # static poses first: the reach to the initial grasp
 
 task_field() {   # task_field FILE KEY: a top-level field of a task file, numbers joined by commas
@@ -17,15 +17,17 @@ rig_lcm_task() {
   duration=$(task_field "$file" duration) || hil_fail "cannot read the duration of $file"
   # the log goes to the guest's tmpfs while it runs (as candump's does), then to $OUT
   local lcmlog=${CANDUMP%/*}/$HIL_SCENARIO.lcmlog
-  hil_start logger lcm-logger -f "$lcmlog"
-  # real-time priorities as in rig_common.sh: drives, firmware, gateway, generator
-  hil_start drives chrt -f 60 "$bin/tools/jointsim/kinsync-jointsim" --can "$CAN" --robot dual_arm_13 --start "$start"
+  # real-time priorities as in rig_common.sh: drives, firmware, gateway, then the logger (LCM drops
+  # what a subscriber has not taken once 30 messages wait: a starved logger would lose messages),
+  # then the generator
+  hil_start logger chrt -f 44 lcm-logger -f "$lcmlog"
+  rig_drives "$start"
   # the gateway before the firmware: no backlog of firmware frames, so no burst of LCM messages.
   # LCM publishers stay on one CPU (taskset): loopback delivers a datagram through the sending CPU's
   # queue, so a publisher that migrates between CPUs can have its messages logged out of order.
   hil_start gateway taskset -c 0 chrt -f 45 "$bin/host/gateway/kinsync-gateway" --can "$CAN" --robot dual_arm_13 --task "$file" --autostart
   hil_check "gateway up" hil_wait_log gateway 'waiting for FW_STATUS' 20
-  hil_start fw chrt -f 50 "$bin/firmware/port/posix/kinsync-fw" --can "$CAN" --robot dual_arm_13 --rate 100
+  rig_fw
   hil_check "firmware configured the drives (READY)" hil_wait_log fw 'state ready' 30
   # the generator would outlive the run by 20 s: the firmware is stopped while poses still flow
   local run_s
@@ -40,7 +42,7 @@ rig_lcm_task() {
   sleep 0.5   # the logger writes the last messages
   hil_stop logger 5
   mv "$lcmlog" "$OUT/run.lcmlog" || hil_fail "no LCM log written"
-  "$bin/tools/buscheck/kinsync-buscheck" --log "$CANDUMP" --task "$task" --out "$OUT/buscheck.json" >"$OUT/buscheck.log" 2>&1
+  "$BUSCHECK" --log "$CANDUMP" --task "$task" --out "$OUT/buscheck.json" >"$OUT/buscheck.log" 2>&1
   local bus=$?
   [ -s "$OUT/buscheck.json" ] && hil_result bus "$(cat "$OUT/buscheck.json")"
   [ $bus -eq 0 ] || hil_fail "buscheck: $(grep FAIL "$OUT/buscheck.log" | head -3 | tr '\n' ';')"

@@ -7,15 +7,33 @@ FW=$bin/firmware/port/posix/kinsync-fw
 LINKSEND=$bin/tools/linksend/kinsync-linksend
 BUSCHECK=$bin/tools/buscheck/kinsync-buscheck
 
+# Real-time priorities, as on a real controller: the drives (hardware, in reality) above the
+# firmware loop above the host side (sender, gateway, generator, logger), all above candump, so a
+# busy TCG guest delays the loop least and never starves the pose stream.
+
+# rig_drives START [JOINTSIM OPTION]...: dual_arm_13's drives, at joint positions START.
+rig_drives() {
+  local start=$1
+  shift
+  hil_start drives chrt -f 60 "$JOINTSIM" --can "$CAN" --robot dual_arm_13 --start "$start" "$@"
+}
+
+# A drive is silent after this many periods without its TPDO1 (the firmware's default is 3): the
+# host can stop one of the guest's CPUs for up to about 50 ms (measured), and a stopped drive is
+# then silent for the firmware on the other one. docs/rig.md.
+SILENT_PERIODS=10
+
+# rig_fw: the posix firmware for dual_arm_13 at 100 Hz.
+rig_fw() {
+  hil_start fw chrt -f 50 "$FW" --can "$CAN" --robot dual_arm_13 --rate 100 --silent-periods $SILENT_PERIODS
+}
+
 # rig_start [JOINTSIM OPTION]...: drives, firmware, sender; returns once the planner runs.
 rig_start() {
   local start
   start=$("$LINKSEND" --task carry --print-start) || hil_fail "linksend --print-start failed"
-  # real-time priorities, as on a real controller: the drives (hardware, in reality) above the
-  # firmware loop above the sender (the host, in reality), all above candump, so a busy TCG guest
-  # delays the loop least and never starves the pose stream
-  hil_start drives chrt -f 60 "$JOINTSIM" --can "$CAN" --robot dual_arm_13 --start "$start" "$@"
-  hil_start fw chrt -f 50 "$FW" --can "$CAN" --robot dual_arm_13 --rate 100
+  rig_drives "$start" "$@"
+  rig_fw
   hil_check "firmware configured the drives (READY)" hil_wait_log fw 'state ready' 30
   hil_start sender chrt -f 40 "$LINKSEND" --can "$CAN" --task carry --duration 90 --results "$OUT/linksend.json"
   hil_check "planner running (RUN)" hil_wait_log sender 'state run' 20

@@ -29,15 +29,29 @@ setup() {
   ip route add 224.0.0.0/4 dev lo || return 1
   # large socket buffers: LCM over UDP (publishers' bursts, lcm-logger, gateway) rides out a busy guest
   local k v
-  for k in rmem_max:16777216 rmem_default:8388608 wmem_max:16777216 wmem_default:8388608; do
+  # and a deep per-CPU input queue: every CAN frame and LCM datagram passes through it
+  for k in rmem_max:16777216 rmem_default:8388608 wmem_max:16777216 wmem_default:8388608 \
+           netdev_max_backlog:10000; do
     v=${k#*:}; echo "$v" >"/proc/sys/net/core/${k%:*}" || return 1
   done
+  # frame delivery the sender's context could not finish runs in ksoftirqd, a normal task: above
+  # every real-time rig process, or a busy guest delays the drives' SYNC by milliseconds
+  local pid
+  for pid in $(pgrep ksoftirqd); do chrt -f -p 70 "$pid" || return 1; done
   ip route show dev lo
 }
 if ! setup >"$setup_log" 2>&1; then
   say "setup failed: $(tail -n1 "$setup_log")"
   exit 3
 fi
+
+# What the guest's network stack dropped so far: packets of a full per-CPU input queue (CAN frames
+# and LCM datagrams alike), UDP datagrams of a full socket buffer, UDP input errors.
+net_drops() {
+  local backlog=0 dropped
+  while read -r _ dropped _; do backlog=$((backlog + 16#$dropped)); done </proc/net/softnet_stat
+  awk -v b=$backlog '/^Udp:/ && ++n == 2 { print "backlog " b ", udp rcvbuf " $6 ", udp in errors " $4 }' /proc/net/snmp
+}
 
 # A fresh vcan0 per scenario, so no state (queues, filters, receivers) leaks.
 fresh_vcan() {
@@ -68,6 +82,7 @@ for spec in "$@"; do
   start=$(ms)
   rc=0 timed_out=0 note=""
 
+  drops_before=$(net_drops)
   if ! fresh_vcan >"$dir/rig.log" 2>&1; then
     rc=90 note="could not create vcan0"
   else
@@ -97,6 +112,7 @@ for spec in "$@"; do
     cp "$candump" "$dir/candump.log" && rm -f "$candump"
     [ -s "$dir/candump.err" ] || rm -f "$dir/candump.err"
   fi
+  echo "network drops (totals since boot) before: $drops_before; after: $(net_drops)" >>"$dir/rig.log"
 
   duration_ms=$(( $(ms) - start ))
   {

@@ -34,7 +34,7 @@
 HIL_LOGS=${CANDUMP%/*}/${HIL_SCENARIO:-scenario}.logs
 mkdir -p "$HIL_LOGS"
 hil_log() { echo "$HIL_LOGS/$1.log"; }   # hil_log NAME: where NAME's output is while the script runs
-declare -A _hil_pid=()
+declare -A _hil_pid=() _hil_t0=()
 
 _hil_alive() {   # PID is running (a zombie counts as gone)
   local st
@@ -46,7 +46,7 @@ _hil_alive() {   # PID is running (a zombie counts as gone)
 hil_start() {
   local name=$1; shift
   "$@" >"$(hil_log "$name")" 2>&1 </dev/null &
-  _hil_pid[$name]=$!
+  _hil_pid[$name]=$! _hil_t0[$name]=$EPOCHREALTIME
   echo "hil_start $name (pid $!): $*"
 }
 
@@ -75,9 +75,20 @@ hil_wait() {
   return $rc
 }
 
+_hil_cpu() {   # _hil_cpu NAME PID: ", cpu U s of W s, S switches/s" (CPU time, wall time, context switches)
+  local st hz sw
+  { st=$(<"/proc/$2/stat"); } 2>/dev/null || return 0
+  hz=$(getconf CLK_TCK)
+  st=(${st##*) })    # fields from the state on: utime and stime are the 12th and 13th
+  sw=$(awk '/^(non)?voluntary_ctxt_switches/ { n += $2 } END { print n + 0 }' "/proc/$2/status" 2>/dev/null)
+  awk -v u="${st[11]}" -v s="${st[12]}" -v hz="$hz" -v sw="$sw" -v t0="${_hil_t0[$1]}" -v t1="$EPOCHREALTIME" \
+    'BEGIN { printf ", cpu %.1f s of %.1f s, %.0f switches/s", (u + s) / hz, t1 - t0, sw / (t1 - t0) }'
+}
+
 hil_stop() {
-  local name=$1 limit=${2:-5} pid=${_hil_pid[$1]:-} i rc
+  local name=$1 limit=${2:-5} pid=${_hil_pid[$1]:-} i rc cpu
   [ -n "$pid" ] || { echo "hil_stop: no process $name" >&2; return 127; }
+  cpu=$(_hil_cpu "$name" "$pid")
   kill -TERM "$pid" 2>/dev/null
   for ((i = 0; i < limit * 10; i++)); do
     _hil_alive "$pid" || break
@@ -89,7 +100,7 @@ hil_stop() {
   fi
   wait "$pid"; rc=$?
   unset "_hil_pid[$name]"
-  echo "hil_stop $name: exit status $rc"
+  echo "hil_stop $name: exit status $rc$cpu"
   return $rc
 }
 

@@ -1,11 +1,14 @@
 # tools/jointsim: simulated CiA 402 drives on SocketCAN (kinsync-jointsim), rel variant.
-# drive.c and control.c use no OS call (unit-tested in tests/jointsim); main.c is the Linux side.
+# drive.c and control.c use no OS call (unit-tested in tests/jointsim); main.c is the Linux side,
+# on the posix port's batched SocketCAN access.
 JOINTSIM_LIB_SRC := tools/jointsim/drive.c tools/jointsim/control.c
 JOINTSIM_SRC := tools/jointsim/main.c $(JOINTSIM_LIB_SRC)
 JOINTSIM := $(BUILD)/rel/tools/jointsim/kinsync-jointsim
 
-$(JOINTSIM): $(call objs,rel,$(JOINTSIM_SRC) $(BUS_SRC) $(ROBOT_C))
+$(JOINTSIM): $(call objs,rel,$(JOINTSIM_SRC) firmware/port/posix/socketcan.c firmware/port/posix/lock_memory.c $(BUS_SRC) $(ROBOT_C))
 	$(CC) -o $@ $^ -lm
+
+$(BUILD)/rel/tools/jointsim/main.o: INCLUDES += -Ifirmware/port/posix
 
 ALL_TARGETS += $(JOINTSIM)
 .PHONY: jointsim

@@ -6,7 +6,6 @@
 #include <fcntl.h>
 #include <getopt.h>
 #include <math.h>
-#include <net/if.h>
 #include <poll.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -14,26 +13,24 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/ioctl.h>
 #include <sys/signalfd.h>
-#include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/timerfd.h>
 #include <time.h>
 #include <unistd.h>
 
-#include <linux/can.h>
-#include <linux/can/raw.h>
 
 #include "control.h"
 #include "drive.h"
 #include "ks_cia.h"
 #include "ks_counts.h"
 #include "ks_robots.h"
+#include "lock_memory.h"
+#include "socketcan.h"
 
 #define PROG "kinsync-jointsim"
 #define MAX_INJECTS 64
-#define TICK_NS 1000000L /* 1 ms */
+#define TICK_NS 5000000L /* 5 ms: heartbeats and injections; the dynamics are exact at any step */
 
 static const char usage_text[] =
     "usage: " PROG " --can IF --robot NAME [options]\n"
@@ -74,7 +71,7 @@ typedef struct {
 
 static FILE *log_fp;
 static struct timespec t0;
-static int can_fd = -1;
+static ks_socketcan bus;
 
 static double elapsed_s(void)
 {
@@ -123,47 +120,23 @@ static void die(int status, const char *fmt, ...)
 
 /* ---- CAN ---------------------------------------------------------------------------------------- */
 
+/* Answers go out together when the event that caused them is handled (one sendmmsg for the 13
+ * TPDOs of a SYNC): the frames of one loop pass are queued, then flushed. */
 static int can_send(void *ctx, const ks_can_frame *f)
 {
     (void)ctx;
-    struct can_frame cf;
-    memset(&cf, 0, sizeof cf);
-    cf.can_id = f->id & CAN_SFF_MASK;
-    cf.len = f->dlc > 8 ? 8 : f->dlc;
-    memcpy(cf.data, f->data, cf.len);
-    return write(can_fd, &cf, sizeof cf) == (ssize_t)sizeof cf ? 0 : -1;
+    return ks_socketcan_queue(&bus, f);
 }
 
-static int open_can(const char *ifname)
+/* The drives hear NMT, SYNC, their RPDO1 and SDO requests; the socket filters out the rest. */
+static void open_can(const char *ifname)
 {
-    int fd = socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
-    if (fd < 0) {
-        if (errno == EAFNOSUPPORT || errno == EPROTONOSUPPORT)
-            die(EXIT_RUNTIME,
-                "cannot open a CAN socket for '%s' (%s): this kernel has no CAN support: run inside the rig (make hil)",
-                ifname, strerror(errno));
-        die(EXIT_RUNTIME, "cannot open a CAN socket for '%s': %s (are the can and can-raw modules loadable?)", ifname,
-            strerror(errno));
-    }
-    if (strlen(ifname) >= IFNAMSIZ)
-        die(EXIT_RUNTIME, "interface name '%s' is longer than %d characters", ifname, IFNAMSIZ - 1);
-    unsigned idx = if_nametoindex(ifname);
-    if (idx == 0)
-        die(EXIT_RUNTIME,
-            "no CAN interface '%s' (create a virtual one: ip link add dev %s type vcan && ip link set up %s)", ifname,
-            ifname, ifname);
-    struct ifreq ifr;
-    memset(&ifr, 0, sizeof ifr);
-    memcpy(ifr.ifr_name, ifname, strlen(ifname));
-    if (ioctl(fd, SIOCGIFFLAGS, &ifr) == 0 && !(ifr.ifr_flags & IFF_UP))
-        die(EXIT_RUNTIME, "CAN interface '%s' is down (ip link set up %s)", ifname, ifname);
-    struct sockaddr_can addr;
-    memset(&addr, 0, sizeof addr);
-    addr.can_family = AF_CAN;
-    addr.can_ifindex = (int)idx;
-    if (bind(fd, (struct sockaddr *)&addr, sizeof addr) != 0)
-        die(EXIT_RUNTIME, "cannot bind to '%s': %s (is it a CAN interface?)", ifname, strerror(errno));
-    return fd;
+    char why[256];
+    if (ks_socketcan_open(&bus, ifname, why, sizeof why) != 0) die(EXIT_RUNTIME, "%s", why);
+    const struct can_filter only[] = {{KS_ID_NMT, CAN_SFF_MASK}, {KS_ID_SYNC, CAN_SFF_MASK},
+                                      {KS_ID_RPDO1, 0x780}, {KS_ID_SDO_RX, 0x780}};
+    if (ks_socketcan_filter(&bus, only, sizeof only / sizeof only[0]) != 0)
+        die(EXIT_RUNTIME, "cannot set the CAN filter on '%s': %s", ifname, strerror(errno));
 }
 
 /* ---- control input ------------------------------------------------------------------------------ */
@@ -422,7 +395,8 @@ int main(int argc, char **argv)
     }
     clock_gettime(CLOCK_MONOTONIC, &t0);
 
-    can_fd = open_can(ifname);
+    ks_lock_memory(PROG);
+    open_can(ifname);
     control_in ctl;
     open_control(&ctl, control_path);
 
@@ -456,7 +430,7 @@ int main(int argc, char **argv)
     double next_status = 1.0, next_file_poll = 0.0;
     const char *stop_reason = "quit";
     while (!s.quit) {
-        struct pollfd pfd[4] = {{.fd = can_fd, .events = POLLIN}, {.fd = tick_fd, .events = POLLIN},
+        struct pollfd pfd[4] = {{.fd = bus.fd, .events = POLLIN}, {.fd = tick_fd, .events = POLLIN},
                                 {.fd = sig_fd, .events = POLLIN}, {.fd = ctl.is_fifo ? ctl.fd : -1, .events = POLLIN}};
         if (poll(pfd, 4, -1) < 0) {
             if (errno == EINTR) continue;
@@ -471,21 +445,14 @@ int main(int argc, char **argv)
         }
         if (pfd[0].revents & (POLLERR | POLLHUP | POLLNVAL)) die(EXIT_RUNTIME, "CAN socket on '%s' failed", ifname);
         if (pfd[0].revents & POLLIN) {
-            struct can_frame cf;
-            ssize_t r;
-            while ((r = read(can_fd, &cf, sizeof cf)) == (ssize_t)sizeof cf) {
-                if (cf.can_id & (CAN_EFF_FLAG | CAN_RTR_FLAG | CAN_ERR_FLAG)) continue;
-                ks_can_frame f;
-                memset(&f, 0, sizeof f);
-                f.id = cf.can_id & CAN_SFF_MASK;
-                f.dlc = cf.len > 8 ? 8 : cf.len;
-                memcpy(f.data, cf.data, f.dlc);
+            ks_can_frame f;
+            int r;
+            while ((r = ks_socketcan_recv(&bus, &f)) == 1) {
                 s.frames_in++;
                 uint32_t t = now_us();
                 for (int j = 0; j < n; j++) ks_drive_on_frame(&drives[j], &f, t);
             }
-            if (r < 0 && errno != EAGAIN && errno != EINTR)
-                die(EXIT_RUNTIME, "reading '%s': %s", ifname, strerror(errno));
+            if (r < 0) die(EXIT_RUNTIME, "reading '%s': %s", ifname, strerror(errno));
         }
         if (pfd[3].revents & POLLIN) read_control(&ctl, &s);
         if (pfd[1].revents & POLLIN) {
@@ -512,13 +479,15 @@ int main(int argc, char **argv)
                 if (next_status < el) next_status = el + 1.0;
             }
         }
+        ks_socketcan_flush(&bus);
         log_changes(&s, snap);
     }
+    ks_socketcan_flush(&bus);
     log_changes(&s, snap);
     logf_("stopping (%s)", stop_reason);
     status_line(&s);
     if (ctl.created) unlink(ctl.path);
-    close(can_fd);
+    ks_socketcan_close(&bus);
     if (log_fp != stderr) fclose(log_fp);
     return 0;
 }

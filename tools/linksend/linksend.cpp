@@ -119,14 +119,14 @@ struct Telemetry {
     }
 };
 
-int send(int fd, const ks_can_frame &f)
+int send(ks_socketcan *bus, const ks_can_frame &f)
 {
-    if (ks_socketcan_send(fd, &f) == 0) return 0;
+    if (ks_socketcan_send(bus, &f) == 0) return 0;
     std::fprintf(stderr, "kinsync-linksend: bus refused frame 0x%03x\n", static_cast<unsigned>(f.id));
     return -1;
 }
 
-void send_task(int fd, const ks::TaskMotion &task)
+void send_task(ks_socketcan *bus, const ks::TaskMotion &task)
 {
     for (size_t i = 0; i < task.grasps.size(); i++) {
         const ks::Grasp &g = task.grasps[i];
@@ -137,12 +137,12 @@ void send_task(int fd, const ks::TaskMotion &task)
             ks_link_task t{static_cast<uint8_t>(i), static_cast<uint8_t>(g.frame), field,
                            static_cast<uint8_t>(task.grasps.size()), static_cast<float>(v[field])};
             ks_can_frame f;
-            if (ks_link_enc_task(&f, &t) == 0) send(fd, f);
+            if (ks_link_enc_task(&f, &t) == 0) send(bus, f);
         }
     }
 }
 
-void send_poses(int fd, const ks::TaskMotion &task, double tau, uint32_t stamp, uint8_t seq)
+void send_poses(ks_socketcan *bus, const ks::TaskMotion &task, double tau, uint32_t stamp, uint8_t seq)
 {
     for (size_t k = 0; k < task.frames.size(); k++) {
         Eigen::Isometry3d x = task.frames[k].at(tau);
@@ -158,15 +158,15 @@ void send_poses(int fd, const ks::TaskMotion &task, double tau, uint32_t stamp, 
         p.quality = 255;
         ks_can_frame f[4];
         if (ks_link_enc_pose(f, &p) == 0)
-            for (auto &fr : f) send(fd, fr);
+            for (auto &fr : f) send(bus, fr);
     }
 }
 
-void send_command(int fd, uint8_t command)
+void send_command(ks_socketcan *bus, uint8_t command)
 {
     ks_link_command c{command, 0, 0, 0, 0.0f};
     ks_can_frame f;
-    if (ks_link_enc_command(&f, &c) == 0) send(fd, f);
+    if (ks_link_enc_command(&f, &c) == 0) send(bus, f);
 }
 
 }  // namespace
@@ -189,8 +189,8 @@ int main(int argc, char **argv)
         return 0;
     }
     char why[256];
-    int fd = ks_socketcan_open(o.can.c_str(), why, sizeof why);
-    if (fd < 0) {
+    static ks_socketcan bus;
+    if (ks_socketcan_open(&bus, o.can.c_str(), why, sizeof why) != 0) {
         std::fprintf(stderr, "kinsync-linksend: %s\n", why);
         return 1;
     }
@@ -204,23 +204,23 @@ int main(int argc, char **argv)
     uint8_t seq = 0;
     const auto pose_period = std::chrono::microseconds(static_cast<long>(1e6 / o.rate));
     while (!stop_requested && std::chrono::duration<double>(Clock::now() - t0).count() < o.duration) {
-        pollfd p{fd, POLLIN, 0};
+        pollfd p{bus.fd, POLLIN, 0};
         poll(&p, 1, 2);
         ks_can_frame f;
-        while (ks_socketcan_recv(fd, &f) == 1) tm.take(f);
+        while (ks_socketcan_recv(&bus, &f) == 1) tm.take(f);
         auto now = Clock::now();
         if (!tm.have_status) continue;  // firmware not heard yet: its clock is unknown
         if (!task_sent && tm.status.state == KS_LINK_STATE_READY) {
-            send_task(fd, sc->task);
+            send_task(&bus, sc->task);
             task_sent = true;
         }
         if (now >= next_pose) {
             double tau = (o.motion && started) ? std::chrono::duration<double>(now - started_at).count() : 0.0;
-            send_poses(fd, sc->task, tau, tm.fw_now(), seq++);
+            send_poses(&bus, sc->task, tau, tm.fw_now(), seq++);
             next_pose += pose_period;
         }
         if (!started && task_sent && tm.status.task_ready && tm.status.state == KS_LINK_STATE_READY) {
-            send_command(fd, KS_LINK_CMD_START);
+            send_command(&bus, KS_LINK_CMD_START);
             started = true;
             started_at = now;
         }

@@ -12,6 +12,7 @@
 #include "ks_app.h"
 #include "ks_co_cfg.h"
 #include "ks_robots.h"
+#include "lock_memory.h"
 #include "socketcan.h"
 
 static volatile sig_atomic_t stop_requested;
@@ -35,20 +36,38 @@ static uint32_t clock_us(void *ctx)
     return (uint32_t)mono_us();
 }
 
-static int send_frame(void *ctx, const ks_can_frame *f) { return ks_socketcan_send(*(int *)ctx, f); }
+/* The app's frames of one loop pass leave together at its end (ks_socketcan_flush). */
+static int send_frame(void *ctx, const ks_can_frame *f) { return ks_socketcan_queue(ctx, f); }
 
 static void usage(FILE *f)
 {
-    fprintf(f, "usage: kinsync-fw --can IF --robot NAME [--rate HZ] [--help]\n"
+    fprintf(f, "usage: kinsync-fw --can IF --robot NAME [--rate HZ] [--silent-periods N] [--help]\n"
                "Runs the kinsync planner loop on SocketCAN interface IF as the CANopen manager of the\n"
                "robot's CiA 402 drives (node j+1 drives joint j) and the end of the host link.\n"
                "  --can IF       CAN interface (can0 with a USB-CAN adapter, vcan0 in the rig)\n"
                "  --robot NAME   robot model:");
     for (const ks_model *const *m = ks_robots; *m; m++) fprintf(f, " %s", (*m)->name);
-    fprintf(f, "\n  --rate HZ      control rate, SYNC period = 1/HZ (default 100, 1..1000)\n");
+    fprintf(f, "\n  --rate HZ      control rate, SYNC period = 1/HZ (default 100, 1..1000)\n"
+               "  --silent-periods N\n"
+               "                 HOLD when a drive's TPDO1 is missing N periods in a row (default 3, 1..255)\n");
 }
 
-static int parse_args(int argc, char **argv, const char **can, const ks_model **model, unsigned *rate)
+/* v as a whole number from 1 to max, or 0 if it is not one */
+static unsigned long whole_number(const char *v, unsigned long max)
+{
+    char *end;
+    unsigned long n = strtoul(v, &end, 10);
+    return (*v >= '0' && *v <= '9' && *end == '\0' && n <= max) ? n : 0;
+}
+
+typedef struct {
+    const char *can;
+    const ks_model *model;
+    unsigned rate;
+    unsigned silent_periods; /* 0: the app's default */
+} options;
+
+static int parse_args(int argc, char **argv, options *o)
 {
     for (int a = 1; a < argc; a++) {
         const char *opt = argv[a];
@@ -62,17 +81,16 @@ static int parse_args(int argc, char **argv, const char **can, const ks_model **
         }
         const char *v = argv[++a];
         if (!strcmp(opt, "--can")) {
-            *can = v;
+            o->can = v;
         } else if (!strcmp(opt, "--robot")) {
-            *model = ks_robot_find(v);
-            if (!*model) {
+            o->model = ks_robot_find(v);
+            if (!o->model) {
                 fprintf(stderr, "kinsync-fw: unknown robot '%s' (see --help for the robots built in)\n", v);
                 return -1;
             }
         } else if (!strcmp(opt, "--rate")) {
-            char *end;
-            unsigned long r = strtoul(v, &end, 10);
-            if (*end || r < 1 || r > 1000) {
+            unsigned long r = whole_number(v, 1000);
+            if (r == 0) {
                 fprintf(stderr, "kinsync-fw: --rate takes a whole number of Hz from 1 to 1000, not '%s'\n", v);
                 return -1;
             }
@@ -84,13 +102,20 @@ static int parse_args(int argc, char **argv, const char **can, const ks_model **
                         " 250, 500, 1000)\n", r, 1e6 / (double)r);
                 return -1;
             }
-            *rate = (unsigned)r;
+            o->rate = (unsigned)r;
+        } else if (!strcmp(opt, "--silent-periods")) {
+            unsigned long n = whole_number(v, 255);
+            if (n == 0) {
+                fprintf(stderr, "kinsync-fw: --silent-periods takes a whole number from 1 to 255, not '%s'\n", v);
+                return -1;
+            }
+            o->silent_periods = (unsigned)n;
         } else {
             fprintf(stderr, "kinsync-fw: unknown option '%s' (see --help)\n", opt);
             return -1;
         }
     }
-    if (!*can || !*model) {
+    if (!o->can || !o->model) {
         fprintf(stderr, "kinsync-fw: --can and --robot are required (see --help)\n");
         return -1;
     }
@@ -99,13 +124,15 @@ static int parse_args(int argc, char **argv, const char **can, const ks_model **
 
 int main(int argc, char **argv)
 {
-    const char *can = NULL;
-    const ks_model *model = NULL;
-    unsigned rate = 100;
-    if (parse_args(argc, argv, &can, &model, &rate) != 0) return 2;
+    options o = {.rate = 100, .silent_periods = 0};
+    if (parse_args(argc, argv, &o) != 0) return 2;
+    const char *can = o.can;
+    const ks_model *model = o.model;
+    const unsigned rate = o.rate;
     char why[256];
-    int fd = ks_socketcan_open(can, why, sizeof why);
-    if (fd < 0) {
+    static ks_socketcan bus;
+    ks_lock_memory("kinsync-fw");
+    if (ks_socketcan_open(&bus, can, why, sizeof why) != 0) {
         fprintf(stderr, "kinsync-fw: %s\n", why);
         return 1;
     }
@@ -118,9 +145,10 @@ int main(int argc, char **argv)
     const uint64_t period = 1000000u / rate;
     ks_app_config cfg;
     ks_app_config_default(&cfg, model, (uint32_t)period);
+    if (o.silent_periods) cfg.silent_periods = (uint8_t)o.silent_periods;
     cfg.clock = clock_us;
     static ks_app app;
-    ks_can_tx tx = {send_frame, &fd};
+    ks_can_tx tx = {send_frame, &bus};
     uint64_t now = mono_us(), next = now + period, next_status = now + 1000000u;
     ks_app_init(&app, &cfg, &tx, (uint32_t)now);
     fprintf(stderr, "kinsync-fw: %s on %s at %u Hz\n", model->name, can, rate);
@@ -128,11 +156,11 @@ int main(int argc, char **argv)
     int status = 0; /* 1: the bus failed under the loop */
     while (!stop_requested) {
         /* sleep until the next period start or the app's next deadline, waking for frames */
-        uint64_t wake = next, due = now + ks_app_next_wakeup(&app, (uint32_t)now);
-        if (due < wake) wake = due;
+        uint64_t wake = next, due = now + (bus.tx_n ? 1000u : ks_app_next_wakeup(&app, (uint32_t)now));
+        if (due < wake) wake = due; /* frames the interface refused are retried within 1 ms */
         struct timespec ts = {0, 0};
         if (wake > now) ts = (struct timespec){(time_t)((wake - now) / 1000000u), (long)((wake - now) % 1000000u) * 1000};
-        struct pollfd pfd = {fd, POLLIN, 0};
+        struct pollfd pfd = {bus.fd, POLLIN, 0};
         if (ppoll(&pfd, 1, &ts, NULL) < 0 && errno != EINTR) {
             fprintf(stderr, "kinsync-fw: poll on %s failed: %s\n", can, strerror(errno));
             status = 1;
@@ -140,7 +168,7 @@ int main(int argc, char **argv)
         }
         ks_can_frame f;
         int r;
-        while ((r = ks_socketcan_recv(fd, &f)) == 1) ks_app_on_frame(&app, &f, (uint32_t)mono_us());
+        while ((r = ks_socketcan_recv(&bus, &f)) == 1) ks_app_on_frame(&app, &f, (uint32_t)mono_us());
         if (r < 0) {
             fprintf(stderr, "kinsync-fw: reading %s failed: %s (interface down?)\n", can, strerror(errno));
             status = 1;
@@ -153,15 +181,17 @@ int main(int argc, char **argv)
             ks_app_period(&app, (uint32_t)now, missed);
         }
         ks_app_poll(&app, (uint32_t)now);
+        ks_socketcan_flush(&bus);
         if (now >= next_status) {
             char line[200];
             ks_app_status_line(&app, line, sizeof line);
-            fprintf(stderr, "kinsync-fw: %s\n", line);
+            fprintf(stderr, "kinsync-fw: %s | tx refused %lu\n", line, (unsigned long)bus.tx_refused);
             next_status += 1000000u;
         }
     }
     fprintf(stderr, "kinsync-fw: stopping: drives to a safe state\n");
     ks_app_shutdown(&app, (uint32_t)mono_us());
-    close(fd);
+    ks_socketcan_flush(&bus);
+    ks_socketcan_close(&bus);
     return status;
 }
