@@ -1,0 +1,188 @@
+#include "ks_bxcan.h"
+
+#include <string.h>
+
+/* RM0090 32.9: the bits this driver uses */
+#define MCR_INRQ (1u << 0)
+#define MCR_TXFP (1u << 2) /* mailboxes leave in request order, not by id: RPDOs before their SYNC */
+#define MSR_INAK (1u << 0)
+#define TSR_RQCP(m) (1u << (8u * (m)))
+#define TSR_TXOK(m) (2u << (8u * (m)))
+#define TSR_TME(m) (1u << (26u + (m)))
+#define RF0R_FMP0 3u
+#define RF0R_FOVR0 (1u << 4)
+#define RF0R_RFOM0 (1u << 5)
+#define IER_TMEIE (1u << 0)
+#define IER_FMPIE0 (1u << 1)
+#define IER_FOVIE0 (1u << 3)
+#define IER_BOFIE (1u << 10)
+#define IER_ERRIE (1u << 15)
+#define ESR_EPVF (1u << 1)
+#define ESR_BOFF (1u << 2)
+#define TIR_TXRQ (1u << 0)
+#define RIR_RTR (1u << 1)
+#define RIR_IDE (1u << 2)
+#define FMR_FINIT (1u << 0)
+#define FILTER16_DATA_ONLY 0x18u /* RTR and IDE bits of a 16-bit filter: in the mask, with id 0 */
+#define WAIT_LOOPS 200000u       /* about 10 ms at 168 MHz; INAK follows within 11 bit times */
+
+const ks_bxcan_accept ks_bxcan_firmware_ids[] = {
+    {KS_ID_EMCY, 0x780},       /* 0x080..0x0FF: EMCY of nodes 1..127 (and SYNC, which only the firmware sends) */
+    {KS_ID_TPDO1, 0x780},      /* 0x180..0x1FF */
+    {KS_ID_SDO_TX, 0x780},     /* 0x580..0x5FF */
+    {KS_ID_HEARTBEAT, 0x780},  /* 0x700..0x77F */
+    {KS_ID_LINK_COMMAND, 0x7E0}, /* 0x680..0x69F: command, task, poses */
+};
+const unsigned ks_bxcan_firmware_ids_n = sizeof ks_bxcan_firmware_ids / sizeof ks_bxcan_firmware_ids[0];
+
+static int wait_inak(ks_bxcan *d, bool set)
+{
+    for (uint32_t i = 0; i < WAIT_LOOPS; i++) {
+        if (((d->r->MSR & MSR_INAK) != 0) == set) return 0;
+        if (d->settle) d->settle(d->ctx);
+    }
+    return -1;
+}
+
+static uint32_t filter16(const ks_bxcan_accept *a)
+{
+    uint32_t id = (uint32_t)(a->id & 0x7FFu) << 5, mask = ((uint32_t)(a->mask & 0x7FFu) << 5) | FILTER16_DATA_ONLY;
+    return (mask << 16) | id;
+}
+
+static void set_filters(ks_bxcan_regs *r, const ks_bxcan_accept *acc, unsigned n)
+{
+    r->FMR |= FMR_FINIT;
+    unsigned banks = (n + 1u) / 2u;
+    uint32_t used = (1u << banks) - 1u;
+    r->FA1R &= ~used;
+    r->FM1R &= ~used;  /* mask mode */
+    r->FS1R &= ~used;  /* two 16-bit rules per bank */
+    r->FFA1R &= ~used; /* FIFO 0 */
+    for (unsigned b = 0; b < banks; b++) {
+        const ks_bxcan_accept *second = 2u * b + 1u < n ? &acc[2u * b + 1u] : &acc[2u * b]; /* odd n: repeat */
+        r->filter[b].FR1 = filter16(&acc[2u * b]);
+        r->filter[b].FR2 = filter16(second);
+    }
+    r->FA1R |= used;
+    r->FMR &= ~FMR_FINIT;
+}
+
+int ks_bxcan_init(ks_bxcan *d, ks_bxcan_regs *r, const ks_bxcan_timing *t, const ks_bxcan_accept *acc, unsigned n)
+{
+    void (*pend_tx)(void *) = d->pend_tx, (*settle)(void *) = d->settle;
+    void *ctx = d->ctx;
+    memset(d, 0, sizeof *d);
+    d->r = r;
+    d->pend_tx = pend_tx;
+    d->settle = settle;
+    d->ctx = ctx;
+    ks_can_ring_init(&d->tx);
+    ks_can_ring_init(&d->rx);
+    if (n == 0 || n > KS_BXCAN_MAX_ACCEPT) return -1;
+    r->MCR = MCR_INRQ; /* leaves sleep, requests initialisation; debug freeze, ABOM, NART, TXFP cleared */
+    if (wait_inak(d, true) != 0) return -1;
+    r->MCR = MCR_INRQ | MCR_TXFP;
+    r->BTR = ks_bxcan_btr(t);
+    set_filters(r, acc, n);
+    r->IER = IER_TMEIE | IER_FMPIE0 | IER_FOVIE0 | IER_BOFIE | IER_ERRIE;
+    r->MCR = MCR_TXFP; /* to normal mode: the controller joins after 11 recessive bits */
+    return wait_inak(d, false);
+}
+
+int ks_bxcan_send(ks_bxcan *d, const ks_can_frame *f)
+{
+    if (ks_can_ring_put(&d->tx, f) != 0) {
+        d->n.tx_refused++;
+        return -1;
+    }
+    if (d->pend_tx) d->pend_tx(d->ctx);
+    return 0;
+}
+
+int ks_bxcan_recv(ks_bxcan *d, ks_can_frame *f) { return ks_can_ring_take(&d->rx, f); }
+
+static uint32_t bytes_le(const uint8_t *b) { return b[0] | (uint32_t)b[1] << 8 | (uint32_t)b[2] << 16 | (uint32_t)b[3] << 24; }
+
+void ks_bxcan_tx_isr(ks_bxcan *d)
+{
+    ks_bxcan_regs *r = d->r;
+    uint32_t tsr = r->TSR, done = 0;
+    for (unsigned m = 0; m < 3u; m++) {
+        if (!(tsr & TSR_RQCP(m))) continue;
+        if (tsr & TSR_TXOK(m)) d->n.tx_ok++;
+        else d->n.tx_failed++; /* error or lost arbitration: the hardware gave up (retransmission off only then) */
+        done |= TSR_RQCP(m);
+    }
+    if (done) r->TSR = done; /* write 1 to clear RQCP (and with it TXOK, ALST, TERR) */
+    if (d->in_bus_off) return;
+    for (unsigned m = 0; m < 3u; m++) {
+        ks_can_frame f;
+        if (!(tsr & TSR_TME(m)) || ks_can_ring_take(&d->tx, &f) != 1) continue;
+        uint8_t dlc = f.dlc > 8 ? 8 : f.dlc;
+        r->tx[m].TDTR = dlc;
+        r->tx[m].TDLR = bytes_le(&f.data[0]);
+        r->tx[m].TDHR = bytes_le(&f.data[4]);
+        r->tx[m].TIR = (uint32_t)(f.id & 0x7FFu) << 21 | TIR_TXRQ; /* last: TXRQ starts it */
+    }
+}
+
+static void le_bytes(uint32_t v, uint8_t *b)
+{
+    for (unsigned i = 0; i < 4u; i++) b[i] = (uint8_t)(v >> (8u * i));
+}
+
+void ks_bxcan_rx0_isr(ks_bxcan *d)
+{
+    ks_bxcan_regs *r = d->r;
+    bool overrun = (r->RF0R & RF0R_FOVR0) != 0;
+    while (r->RF0R & RF0R_FMP0) {
+        uint32_t rir = r->rx[0].RIR;
+        ks_can_frame f;
+        memset(&f, 0, sizeof f);
+        f.id = rir >> 21;
+        f.dlc = (uint8_t)(r->rx[0].RDTR & 0xFu);
+        if (f.dlc > 8) f.dlc = 8;
+        le_bytes(r->rx[0].RDLR, &f.data[0]);
+        le_bytes(r->rx[0].RDHR, &f.data[4]);
+        r->RF0R = RF0R_RFOM0; /* release the FIFO slot */
+        d->n.rx++;
+        if (rir & (RIR_IDE | RIR_RTR)) d->n.rx_ignored++;
+        else if (ks_can_ring_put(&d->rx, &f) != 0) d->n.rx_dropped++;
+    }
+    if (overrun) {
+        d->n.rx_overruns++;
+        r->RF0R = RF0R_FOVR0; /* write 1 to clear */
+    }
+}
+
+void ks_bxcan_poll(ks_bxcan *d, uint32_t now_us)
+{
+    ks_bxcan_regs *r = d->r;
+    uint32_t esr = r->ESR;
+    d->n.tec = (uint8_t)(esr >> 16);
+    d->n.rec = (uint8_t)(esr >> 24);
+    d->n.lec = (uint8_t)((esr >> 4) & 7u);
+    d->n.error_passive = (esr & ESR_EPVF) != 0;
+    if (!d->in_bus_off) {
+        if (!(esr & ESR_BOFF)) return;
+        d->in_bus_off = true;
+        d->bus_off_us = now_us;
+        d->n.bus_off++;
+        return;
+    }
+    if ((uint32_t)(now_us - d->bus_off_us) < KS_BXCAN_BUS_OFF_HOLDOFF_US) return;
+    /* enter and leave initialisation: the controller rejoins after 128 x 11 recessive bits */
+    r->MCR |= MCR_INRQ;
+    int ok = wait_inak(d, true) == 0;
+    r->MCR &= ~MCR_INRQ;
+    ok = ok && wait_inak(d, false) == 0;
+    if (!ok) {
+        d->n.recovery_failed++;
+        d->bus_off_us = now_us; /* try again after another holdoff */
+        return;
+    }
+    d->in_bus_off = false;
+    d->n.recoveries++;
+    if (d->pend_tx) d->pend_tx(d->ctx); /* mailboxes were idle: start on the queued frames */
+}

@@ -1,0 +1,105 @@
+/* bxCAN driver for the STM32F405's CAN1 (RM0090 chapter 32): initialisation with bit timing and
+ * acceptance filters, three TX mailboxes fed in request order from a frame ring, FIFO 0 into a frame
+ * ring, error counters, software bus-off recovery. Pure C on a register block given by pointer, so a
+ * RAM model tests it on the host (tests/stm32f4/test_bxcan.c). */
+#ifndef KS_BXCAN_H
+#define KS_BXCAN_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "ks_bxcan_timing.h"
+#include "ks_can.h"
+#include "ks_can_ring.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The register block, as laid out from the base address (CAN1 0x40006400). */
+typedef struct {
+    volatile uint32_t MCR, MSR, TSR, RF0R, RF1R, IER, ESR, BTR; /* 0x000 */
+    uint32_t reserved0[88];
+    struct {
+        volatile uint32_t TIR, TDTR, TDLR, TDHR;
+    } tx[3]; /* 0x180 */
+    struct {
+        volatile uint32_t RIR, RDTR, RDLR, RDHR;
+    } rx[2]; /* 0x1B0 */
+    uint32_t reserved1[12];
+    volatile uint32_t FMR, FM1R; /* 0x200 */
+    uint32_t reserved2;
+    volatile uint32_t FS1R; /* 0x20C */
+    uint32_t reserved3;
+    volatile uint32_t FFA1R; /* 0x214 */
+    uint32_t reserved4;
+    volatile uint32_t FA1R; /* 0x21C */
+    uint32_t reserved5[8];
+    struct {
+        volatile uint32_t FR1, FR2;
+    } filter[28]; /* 0x240 */
+} ks_bxcan_regs;
+
+/* A standard-id acceptance rule: a data frame passes when (id & mask) == (this id & mask). */
+typedef struct {
+    uint16_t id, mask;
+} ks_bxcan_accept;
+
+/* What the firmware listens for (kinsync.dbc): EMCY, TPDO1, SDO responses, heartbeats and the host
+ * link's commands, task setup and poses. */
+extern const ks_bxcan_accept ks_bxcan_firmware_ids[];
+extern const unsigned ks_bxcan_firmware_ids_n;
+
+#define KS_BXCAN_MAX_ACCEPT 28u /* two 16-bit rules per filter bank, CAN1's 14 banks */
+#define KS_BXCAN_BUS_OFF_HOLDOFF_US 100000u
+
+typedef struct {
+    uint32_t tx_ok, tx_failed;   /* mailboxes that completed with TXOK, or with an error or lost arbitration */
+    uint32_t tx_refused;         /* ks_bxcan_send with the TX ring full */
+    uint32_t rx, rx_dropped;     /* frames taken from FIFO 0; of those, refused by a full RX ring */
+    uint32_t rx_ignored;         /* extended or remote frames (the filters pass none, so: a fault) */
+    uint32_t rx_overruns;        /* FIFO 0 overruns (frames the hardware lost) */
+    uint32_t bus_off, recoveries, recovery_failed;
+    uint8_t tec, rec, lec;       /* last read of CAN_ESR: error counters and last error code */
+    bool error_passive;
+} ks_bxcan_counters;
+
+typedef struct {
+    ks_bxcan_regs *r;
+    ks_can_ring tx;              /* main loop -> TX interrupt */
+    ks_can_ring rx;              /* RX interrupt -> main loop */
+    void (*pend_tx)(void *ctx);  /* makes the TX interrupt run (NVIC set-pending); the only mailbox writer */
+    void (*settle)(void *ctx);   /* called while waiting for the controller: a model's step, NULL on hardware */
+    void *ctx;
+    bool in_bus_off;
+    uint32_t bus_off_us;         /* when bus-off was seen */
+    ks_bxcan_counters n;
+} ks_bxcan;
+
+/* Resets and configures the controller: normal mode, transmit in request order (TXFP), automatic
+ * retransmission, software bus-off recovery, bit timing t, the n acceptance rules into FIFO 0, the
+ * interrupts (mailbox empty, FIFO 0 pending and overrun, errors). 0, or -1 when the controller does not
+ * enter or leave initialisation (no clock, or the RX pin never sees a recessive bus) or n is too large. */
+int ks_bxcan_init(ks_bxcan *d, ks_bxcan_regs *r, const ks_bxcan_timing *t, const ks_bxcan_accept *acc, unsigned n);
+
+/* Main loop: queues f and pends the TX interrupt; 0, or -1 when the ring is full (counted). */
+int ks_bxcan_send(ks_bxcan *d, const ks_can_frame *f);
+
+/* Main loop: 1 and the next received frame, 0 if none. */
+int ks_bxcan_recv(ks_bxcan *d, ks_can_frame *f);
+
+/* TX interrupt: accounts for finished mailboxes, fills the empty ones from the ring. */
+void ks_bxcan_tx_isr(ks_bxcan *d);
+
+/* FIFO 0 interrupt: moves every pending frame into the ring, counts overruns. */
+void ks_bxcan_rx0_isr(ks_bxcan *d);
+
+/* Main loop: reads the error counters; in bus-off, recovers KS_BXCAN_BUS_OFF_HOLDOFF_US later by
+ * entering and leaving initialisation (RM0090 32.7.6 with ABOM = 0), then restarts transmission. */
+void ks_bxcan_poll(ks_bxcan *d, uint32_t now_us);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

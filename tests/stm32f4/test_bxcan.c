@@ -1,0 +1,317 @@
+/* The bxCAN driver (firmware/port/stm32f4/ks_bxcan.c) against a register model in RAM: the
+ * initialisation sequence and register values worked out by hand from RM0090, the acceptance filters
+ * evaluated the way the hardware matches them for every standard id, mailbox use in request order,
+ * FIFO 0 reads, overruns, and the bus-off recovery sequence. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "ks_bxcan.h"
+
+/* The model: INAK follows INRQ when the controller "works"; every new MCR value is logged. */
+typedef struct {
+    ks_bxcan_regs r;
+    int inak_follows;
+    uint32_t mcr_log[16];
+    int n_mcr;
+    int pended;
+} model;
+
+static void settle(void *ctx)
+{
+    model *m = ctx;
+    if (m->n_mcr < 16 && (m->n_mcr == 0 || m->mcr_log[m->n_mcr - 1] != m->r.MCR)) m->mcr_log[m->n_mcr++] = m->r.MCR;
+    if (!m->inak_follows) return;
+    if (m->r.MCR & 1u) m->r.MSR |= 1u;
+    else m->r.MSR &= ~1u;
+}
+
+static void pend(void *ctx) { ((model *)ctx)->pended++; }
+
+static int start(model *m, ks_bxcan *d)
+{
+    memset(m, 0, sizeof *m);
+    m->inak_follows = 1;
+    m->r.MCR = 0x00010002u; /* reset value: sleep, debug freeze */
+    m->r.MSR = 0x00000C02u;
+    memset(d, 0, sizeof *d);
+    d->settle = settle;
+    d->pend_tx = pend;
+    d->ctx = m;
+    ks_bxcan_timing t;
+    assert_int_equal(ks_bxcan_timing_for(42000000u, 1000000u, &t), 0);
+    return ks_bxcan_init(d, &m->r, &t, ks_bxcan_firmware_ids, ks_bxcan_firmware_ids_n);
+}
+
+static void test_register_block_layout(void **state)
+{
+    (void)state;
+    assert_int_equal(offsetof(ks_bxcan_regs, BTR), 0x01C);
+    assert_int_equal(offsetof(ks_bxcan_regs, tx[0].TIR), 0x180);
+    assert_int_equal(offsetof(ks_bxcan_regs, tx[2].TDHR), 0x1AC);
+    assert_int_equal(offsetof(ks_bxcan_regs, rx[0].RIR), 0x1B0);
+    assert_int_equal(offsetof(ks_bxcan_regs, rx[1].RDHR), 0x1CC);
+    assert_int_equal(offsetof(ks_bxcan_regs, FMR), 0x200);
+    assert_int_equal(offsetof(ks_bxcan_regs, FS1R), 0x20C);
+    assert_int_equal(offsetof(ks_bxcan_regs, FFA1R), 0x214);
+    assert_int_equal(offsetof(ks_bxcan_regs, FA1R), 0x21C);
+    assert_int_equal(offsetof(ks_bxcan_regs, filter[0].FR1), 0x240);
+    assert_int_equal(offsetof(ks_bxcan_regs, filter[27].FR2), 0x31C);
+}
+
+static void test_init_values(void **state)
+{
+    (void)state;
+    static model m;
+    static ks_bxcan d;
+    assert_int_equal(start(&m, &d), 0);
+    /* what the controller saw while the driver waited: init requested (sleep cleared), then normal
+     * mode with TXFP */
+    assert_int_equal(m.n_mcr, 2);
+    assert_int_equal(m.mcr_log[0], 0x1u);
+    assert_int_equal(m.mcr_log[1], 0x4u);
+    assert_int_equal(m.r.MCR, 0x4u);          /* TXFP only: no ABOM, NART, sleep, debug freeze */
+    assert_int_equal(m.r.BTR, 0x011A0002u);   /* 1 Mbit/s at 42 MHz: BRP 3, TS1 11, TS2 2, SJW 1 */
+    assert_int_equal(m.r.IER, 0x840Bu);       /* TMEIE, FMPIE0, FOVIE0, BOFIE, ERRIE */
+    assert_int_equal(m.r.FMR & 1u, 0);        /* filters out of init */
+    assert_int_equal(m.r.FA1R, 0x7u);         /* 5 rules: 3 banks */
+    assert_int_equal(m.r.FM1R & 0x7u, 0);     /* mask mode */
+    assert_int_equal(m.r.FS1R & 0x7u, 0);     /* 16-bit scale */
+    assert_int_equal(m.r.FFA1R & 0x7u, 0);    /* FIFO 0 */
+    /* STID << 5, mask << 5 with RTR and IDE (0x18) in the mask: data frames with 11-bit ids only */
+    assert_int_equal(m.r.filter[0].FR1, 0xF0181000u); /* 0x080 / 0x780 */
+    assert_int_equal(m.r.filter[0].FR2, 0xF0183000u); /* 0x180 / 0x780 */
+    assert_int_equal(m.r.filter[1].FR1, 0xF018B000u); /* 0x580 / 0x780 */
+    assert_int_equal(m.r.filter[1].FR2, 0xF018E000u); /* 0x700 / 0x780 */
+    assert_int_equal(m.r.filter[2].FR1, 0xFC18D000u); /* 0x680 / 0x7E0 */
+    assert_int_equal(m.r.filter[2].FR2, 0xFC18D000u); /* repeated: 5 rules fill 3 banks */
+}
+
+/* The hardware's 16-bit mask-mode match (RM0090 32.7.4) over the active banks. */
+static int hardware_accepts(const ks_bxcan_regs *r, uint32_t id, int ide, int rtr)
+{
+    uint32_t word = id << 5 | (uint32_t)rtr << 4 | (uint32_t)ide << 3;
+    for (unsigned b = 0; b < 14; b++) {
+        if (!(r->FA1R & (1u << b))) continue;
+        uint32_t regs[2] = {r->filter[b].FR1, r->filter[b].FR2};
+        for (int k = 0; k < 2; k++) {
+            uint32_t fid = regs[k] & 0xFFFFu, mask = regs[k] >> 16;
+            if (((word ^ fid) & mask) == 0) return 1;
+        }
+    }
+    return 0;
+}
+
+/* The test's own list of what the firmware must hear (kinsync.dbc), 24 nodes at most. */
+static int firmware_wants(uint32_t id)
+{
+    uint32_t node = id & 0x7Fu, base = id & 0x780u;
+    if ((base == 0x080u || base == 0x180u || base == 0x580u || base == 0x700u) && node >= 1 && node <= 24) return 1;
+    return id == 0x680u || id == 0x681u || (id >= 0x690u && id <= 0x693u);
+}
+
+static void test_filters_pass_what_the_firmware_hears(void **state)
+{
+    (void)state;
+    static model m;
+    static ks_bxcan d;
+    assert_int_equal(start(&m, &d), 0);
+    int passed = 0;
+    for (uint32_t id = 0; id < 0x800u; id++) {
+        if (firmware_wants(id)) assert_true(hardware_accepts(&m.r, id, 0, 0));
+        passed += hardware_accepts(&m.r, id, 0, 0);
+        assert_false(hardware_accepts(&m.r, id, 0, 1)); /* remote frames never */
+    }
+    assert_false(hardware_accepts(&m.r, 0x181, 1, 0)); /* nor extended ids */
+    /* RPDO1, SDO requests and NMT, which the firmware sends, do not come back in */
+    assert_false(hardware_accepts(&m.r, 0x201, 0, 0));
+    assert_false(hardware_accepts(&m.r, 0x601, 0, 0));
+    assert_false(hardware_accepts(&m.r, 0x000, 0, 0));
+    assert_true(passed <= 4 * 128 + 32); /* the four node ranges and 0x680..0x69F */
+}
+
+static void test_init_fails_when_the_controller_never_answers(void **state)
+{
+    (void)state;
+    static model m;
+    static ks_bxcan d;
+    memset(&m, 0, sizeof m);
+    memset(&d, 0, sizeof d);
+    d.settle = settle;
+    d.ctx = &m; /* inak_follows 0: no clock, or no recessive bus on RX */
+    ks_bxcan_timing t;
+    assert_int_equal(ks_bxcan_timing_for(42000000u, 1000000u, &t), 0);
+    assert_int_equal(ks_bxcan_init(&d, &m.r, &t, ks_bxcan_firmware_ids, ks_bxcan_firmware_ids_n), -1);
+    m.inak_follows = 1;
+    assert_int_equal(ks_bxcan_init(&d, &m.r, &t, ks_bxcan_firmware_ids, 0), -1);
+    assert_int_equal(ks_bxcan_init(&d, &m.r, &t, ks_bxcan_firmware_ids, KS_BXCAN_MAX_ACCEPT + 1), -1);
+}
+
+static ks_can_frame frame(uint32_t id, uint8_t dlc)
+{
+    ks_can_frame f = {id, dlc, {0}};
+    for (int i = 0; i < 8; i++) f.data[i] = (uint8_t)(id + (uint32_t)i);
+    return f;
+}
+
+#define TME_ALL (7u << 26)
+
+static void test_mailboxes_in_request_order(void **state)
+{
+    (void)state;
+    static model m;
+    static ks_bxcan d;
+    assert_int_equal(start(&m, &d), 0);
+    for (uint32_t k = 0; k < 5; k++) {
+        ks_can_frame f = frame(0x201 + k, (uint8_t)(8 - k));
+        assert_int_equal(ks_bxcan_send(&d, &f), 0);
+    }
+    assert_int_equal(m.pended, 5);
+    m.r.TSR = TME_ALL;
+    ks_bxcan_tx_isr(&d);
+    for (unsigned b = 0; b < 3; b++) {
+        assert_int_equal(m.r.tx[b].TIR, (0x201u + b) << 21 | 1u); /* STID, TXRQ */
+        assert_int_equal(m.r.tx[b].TDTR, 8u - b);
+        ks_can_frame g = frame(0x201u + b, 0);
+        assert_int_equal(m.r.tx[b].TDLR, (uint32_t)g.data[0] | (uint32_t)g.data[1] << 8 | (uint32_t)g.data[2] << 16 | (uint32_t)g.data[3] << 24);
+        assert_int_equal(m.r.tx[b].TDHR, (uint32_t)g.data[4] | (uint32_t)g.data[5] << 8 | (uint32_t)g.data[6] << 16 | (uint32_t)g.data[7] << 24);
+    }
+    /* mailbox 1 completes: RQCP1 cleared by writing it, frame 4 goes into mailbox 1 */
+    m.r.TSR = (1u << 27) | (1u << 8) | (1u << 9);
+    ks_bxcan_tx_isr(&d);
+    assert_int_equal(d.n.tx_ok, 1);
+    assert_int_equal(m.r.tx[1].TIR, 0x204u << 21 | 1u);
+    /* mailbox 0 fails (RQCP without TXOK): counted, frame 5 follows */
+    m.r.TSR = (1u << 26) | (1u << 0) | (1u << 3);
+    ks_bxcan_tx_isr(&d);
+    assert_int_equal(m.r.TSR, 1u); /* wrote RQCP0 */
+    assert_int_equal(d.n.tx_failed, 1);
+    assert_int_equal(m.r.tx[0].TIR, 0x205u << 21 | 1u);
+    /* nothing queued: an empty mailbox stays empty */
+    m.r.tx[2].TIR = 0;
+    m.r.TSR = 1u << 28;
+    ks_bxcan_tx_isr(&d);
+    assert_int_equal(m.r.tx[2].TIR, 0);
+}
+
+static void test_tx_ring_full_refuses(void **state)
+{
+    (void)state;
+    static model m;
+    static ks_bxcan d;
+    assert_int_equal(start(&m, &d), 0);
+    ks_can_frame f = frame(0x201, 8);
+    for (unsigned k = 0; k < KS_CAN_RING_SIZE; k++) assert_int_equal(ks_bxcan_send(&d, &f), 0);
+    assert_int_equal(ks_bxcan_send(&d, &f), -1);
+    assert_int_equal(d.n.tx_refused, 1);
+}
+
+static void put_rx(model *m, uint32_t rir, uint32_t dlc, uint32_t lo, uint32_t hi)
+{
+    m->r.rx[0].RIR = rir;
+    m->r.rx[0].RDTR = dlc;
+    m->r.rx[0].RDLR = lo;
+    m->r.rx[0].RDHR = hi;
+    m->r.RF0R = 1u; /* one message pending */
+}
+
+static void test_fifo0_reads(void **state)
+{
+    (void)state;
+    static model m;
+    static ks_bxcan d;
+    assert_int_equal(start(&m, &d), 0);
+    put_rx(&m, 0x181u << 21, 6, 0x44332211u, 0x00006655u);
+    ks_bxcan_rx0_isr(&d);
+    assert_int_equal(m.r.RF0R, 1u << 5); /* RFOM0: slot released */
+    ks_can_frame f;
+    assert_int_equal(ks_bxcan_recv(&d, &f), 1);
+    assert_int_equal(f.id, 0x181);
+    assert_int_equal(f.dlc, 6);
+    const uint8_t want[8] = {0x11, 0x22, 0x33, 0x44, 0x55, 0x66, 0, 0};
+    assert_memory_equal(f.data, want, 8);
+    assert_int_equal(ks_bxcan_recv(&d, &f), 0);
+    /* an extended frame (IDE) is read, released and ignored; an overrun is counted and cleared */
+    put_rx(&m, 0x181u << 21 | 1u << 2, 8, 0, 0);
+    m.r.RF0R |= 1u << 4;
+    ks_bxcan_rx0_isr(&d);
+    assert_int_equal(d.n.rx_ignored, 1);
+    assert_int_equal(d.n.rx_overruns, 1);
+    assert_int_equal(ks_bxcan_recv(&d, &f), 0);
+    /* a full ring drops and counts */
+    for (unsigned k = 0; k < KS_CAN_RING_SIZE + 2; k++) {
+        put_rx(&m, 0x701u << 21, 1, 5, 0);
+        ks_bxcan_rx0_isr(&d);
+    }
+    assert_int_equal(d.n.rx_dropped, 2);
+    assert_int_equal(d.n.rx, KS_CAN_RING_SIZE + 4);
+}
+
+static void test_bus_off_recovery(void **state)
+{
+    (void)state;
+    static model m;
+    static ks_bxcan d;
+    assert_int_equal(start(&m, &d), 0);
+    m.r.ESR = 0xFF000000u | 0x00F80000u | (3u << 4) | 0x7u; /* REC 255, TEC 248, stuff error, BOFF EPVF EWGF */
+    ks_bxcan_poll(&d, 1000);
+    assert_int_equal(d.n.bus_off, 1);
+    assert_int_equal(d.n.tec, 248);
+    assert_int_equal(d.n.rec, 255);
+    assert_int_equal(d.n.lec, 3);
+    assert_true(d.n.error_passive);
+    /* in bus-off the TX interrupt leaves the mailboxes alone */
+    ks_can_frame f = frame(0x201, 8);
+    ks_bxcan_send(&d, &f);
+    m.r.TSR = TME_ALL;
+    m.r.tx[0].TIR = 0;
+    ks_bxcan_tx_isr(&d);
+    assert_int_equal(m.r.tx[0].TIR, 0);
+    /* before the holdoff: nothing; after: enter and leave initialisation, then transmit again */
+    int pended = m.pended;
+    m.n_mcr = 0;
+    ks_bxcan_poll(&d, 1000 + KS_BXCAN_BUS_OFF_HOLDOFF_US - 1);
+    assert_int_equal(m.n_mcr, 0);
+    assert_int_equal(d.n.recoveries, 0);
+    m.r.ESR = 0;
+    ks_bxcan_poll(&d, 1000 + KS_BXCAN_BUS_OFF_HOLDOFF_US);
+    assert_int_equal(d.n.recoveries, 1);
+    assert_true(m.n_mcr >= 2);
+    assert_int_equal(m.mcr_log[0], 0x5u); /* INRQ set (TXFP kept) */
+    assert_int_equal(m.mcr_log[m.n_mcr - 1], 0x4u);
+    assert_int_equal(m.pended, pended + 1);
+    ks_bxcan_tx_isr(&d);
+    assert_int_equal(m.r.tx[0].TIR, 0x201u << 21 | 1u);
+    /* a recovery the controller does not answer is counted and tried again a holdoff later */
+    m.r.ESR = 0x4u;
+    ks_bxcan_poll(&d, 500000);
+    assert_int_equal(d.n.bus_off, 2);
+    m.inak_follows = 0;
+    ks_bxcan_poll(&d, 500000 + KS_BXCAN_BUS_OFF_HOLDOFF_US);
+    assert_int_equal(d.n.recovery_failed, 1);
+    m.inak_follows = 1;
+    ks_bxcan_poll(&d, 500000 + KS_BXCAN_BUS_OFF_HOLDOFF_US + 1000);
+    assert_int_equal(d.n.recoveries, 1);
+    ks_bxcan_poll(&d, 500000 + 2 * KS_BXCAN_BUS_OFF_HOLDOFF_US);
+    assert_int_equal(d.n.recoveries, 2);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_register_block_layout),
+        cmocka_unit_test(test_init_values),
+        cmocka_unit_test(test_filters_pass_what_the_firmware_hears),
+        cmocka_unit_test(test_init_fails_when_the_controller_never_answers),
+        cmocka_unit_test(test_mailboxes_in_request_order),
+        cmocka_unit_test(test_tx_ring_full_refuses),
+        cmocka_unit_test(test_fifo0_reads),
+        cmocka_unit_test(test_bus_off_recovery),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
