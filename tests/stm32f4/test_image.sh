@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The STM32F405 image boots in QEMU's netduinoplus2 (an STM32F405) and prints its banner on USART1
-# (QEMU's first serial port). Finds the image under $BUILD (default build).
+# (QEMU's first serial port). QEMU models no RCC: no oscillator ever reports ready, so the banner must
+# say the image fell back to HSI alone, at 16 MHz. Finds the image under $BUILD (default build).
 set -u
 ELF=${BUILD:-build}/fw/kinsync-stm32f405.elf
 [ -f "$ELF" ] || { echo "FAIL: no $ELF (make firmware)"; exit 1; }
@@ -11,7 +12,12 @@ qemu-system-arm -M netduinoplus2 -display none -monitor none -serial "file:$tmp/
   >"$tmp/qemu.log" 2>&1 &
 qemu=$!
 for _ in $(seq 100); do
-  grep -q "kinsync-stm32f405: boot" "$tmp/usart1" 2>/dev/null && { echo "ok: banner on USART1"; exit 0; }
+  if grep -q "kinsync-stm32f405: boot" "$tmp/usart1" 2>/dev/null && grep -q "MHz)" "$tmp/usart1"; then
+    want="kinsync-stm32f405: boot (reset: none recorded; clock: HSI alone (no PLL), 16 MHz)"
+    grep -qF "$want" "$tmp/usart1" && { echo "ok: $want"; exit 0; }
+    echo "FAIL: banner '$(head -n1 "$tmp/usart1")', want '$want'"
+    exit 1
+  fi
   kill -0 "$qemu" 2>/dev/null || break
   sleep 0.1
 done

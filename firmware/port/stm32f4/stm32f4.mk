@@ -14,6 +14,8 @@ ALL_TARGETS += $(BUILD)/arm/libksstm32f4.a
 FW_IMAGE := $(BUILD)/fw/kinsync-stm32f405
 FW_TARGET_SRC := $(wildcard firmware/port/stm32f4/target/*.c)
 FW_LD := firmware/port/stm32f4/target/stm32f405.ld
+HSE_HZ ?= 8000000
+$(BUILD)/arm/firmware/port/stm32f4/target/main.o: ARM_CFLAGS += -DKS_HSE_HZ=$(HSE_HZ)u
 
 $(FW_IMAGE).elf: $(patsubst %.c,$(BUILD)/arm/%.o,$(FW_TARGET_SRC)) $(BUILD)/arm/libksstm32f4.a $(FW_LD)
 	@mkdir -p $(@D)

@@ -1,30 +1,60 @@
-/* kinsync-stm32f405: for now the boot banner on USART1 (PA9 TX, PA10 RX, 115200 8N1) from the reset
- * clock; the control loop on bxCAN (and on SLCAN in the QEMU build) comes next. */
+/* kinsync-stm32f405: for now the clock tree and the boot banner on USART1 (PA9 TX, PA10 RX, 115200
+ * 8N1): reset cause and the clock reached. The control loop on bxCAN (and on SLCAN in the QEMU build)
+ * comes next. */
 #include <stdint.h>
 
+#include "ks_rcc.h"
 #include "ks_usart.h"
 
-#define RCC_AHB1ENR (*(volatile uint32_t *)0x40023830u)
-#define RCC_APB2ENR (*(volatile uint32_t *)0x40023844u)
+#ifndef KS_HSE_HZ
+#define KS_HSE_HZ 8000000u /* the board's crystal; make firmware HSE_HZ=... for another */
+#endif
+
+#define RCC ((ks_rcc_regs *)0x40023800u)
+#define FLASH_ACR ((volatile uint32_t *)0x40023C00u)
 #define GPIOA_MODER (*(volatile uint32_t *)0x40020000u)
 #define GPIOA_AFRH (*(volatile uint32_t *)0x40020024u)
 #define USART1 ((ks_usart_regs *)0x40011000u)
-#define HSI_HZ 16000000u /* the clock after reset: APB2 = HSI */
 
 static void usart1_pins(void)
 {
-    RCC_AHB1ENR |= 1u << 0; /* GPIOA */
-    RCC_APB2ENR |= 1u << 4; /* USART1 */
-    GPIOA_MODER = (GPIOA_MODER & ~(0xFu << 18)) | (0xAu << 18);   /* PA9, PA10: alternate function */
-    GPIOA_AFRH = (GPIOA_AFRH & ~(0xFFu << 4)) | (0x77u << 4);     /* AF7: USART1 */
+    RCC->AHB1ENR |= 1u << 0; /* GPIOA */
+    RCC->APB2ENR |= 1u << 4; /* USART1 */
+    GPIOA_MODER = (GPIOA_MODER & ~(0xFu << 18)) | (0xAu << 18); /* PA9, PA10: alternate function */
+    GPIOA_AFRH = (GPIOA_AFRH & ~(0xFFu << 4)) | (0x77u << 4);   /* AF7: USART1 */
+}
+
+static void put(const char *s)
+{
+    unsigned n = 0;
+    while (s[n]) n++;
+    ks_usart_write(USART1, s, n);
+}
+
+static void put_uint(uint32_t v)
+{
+    char b[11];
+    unsigned i = sizeof b;
+    do {
+        b[--i] = (char)('0' + v % 10u);
+        v /= 10u;
+    } while (v && i);
+    ks_usart_write(USART1, &b[i], (unsigned)(sizeof b - i));
 }
 
 int main(void)
 {
+    const char *reset = ks_rcc_reset_cause(RCC);
+    ks_clocks clk = ks_rcc_clock_init(RCC, FLASH_ACR, KS_HSE_HZ, 0);
     usart1_pins();
-    ks_usart_init(USART1, HSI_HZ, 115200u);
-    static const char banner[] = "kinsync-stm32f405: boot\r\n";
-    ks_usart_write(USART1, banner, sizeof banner - 1);
+    ks_usart_init(USART1, clk.apb2_hz, 115200u);
+    put("kinsync-stm32f405: boot (reset: ");
+    put(reset);
+    put("; clock: ");
+    put(ks_clock_source_name(clk.source));
+    put(", ");
+    put_uint(clk.sysclk_hz / 1000000u);
+    put(" MHz)\r\n");
     for (;;) {
     }
 }
