@@ -1,6 +1,6 @@
 /* Clock tree and reset cause (firmware/port/stm32f4/ks_rcc.c) on an RCC model in RAM: ready bits
  * follow their enable bits only for the oscillators the model says work, SWS follows SW. Register
- * values worked out by hand from RM0090 7.3; QEMU's case (nothing ever ready) ends on HSI. */
+ * values worked out by hand from RM0090 7.3; an RCC reading all zero (QEMU's) is reported as such. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -94,7 +94,7 @@ static void test_dead_crystal_falls_back_to_hsi_pll(void **state)
     }
 }
 
-static void test_nothing_ready_is_qemu_hsi(void **state)
+static void test_nothing_ready_is_hsi_alone(void **state)
 {
     (void)state;
     static model m;
@@ -104,6 +104,17 @@ static void test_nothing_ready_is_qemu_hsi(void **state)
     assert_int_equal(m.acr, 0);                             /* wait states untouched */
     /* a PLL that locks but a switch that never shows: back on HSI */
     assert_clocks(run(&m, 8000000u, 1, 1, 0), KS_CLOCK_HSI, 16000000u, 16000000u, 16000000u);
+    assert_int_equal(m.r.CFGR, 0);
+}
+
+static void test_an_rcc_reading_zero_is_an_emulator(void **state)
+{
+    (void)state;
+    static model m;
+    memset(&m, 0, sizeof m); /* CR 0: HSI neither on nor ready, which a running chip cannot be */
+    ks_rcc_wait w = {settle, &m};
+    assert_clocks(ks_rcc_clock_init(&m.r, &m.acr, 8000000u, &w), KS_CLOCK_NO_RCC, 168000000u, 42000000u, 84000000u);
+    assert_int_equal(m.r.CR, 0); /* nothing switched on */
     assert_int_equal(m.r.CFGR, 0);
 }
 
@@ -139,7 +150,8 @@ int main(void)
         cmocka_unit_test(test_pll_from_an_8_mhz_crystal),
         cmocka_unit_test(test_pll_from_a_25_mhz_crystal),
         cmocka_unit_test(test_dead_crystal_falls_back_to_hsi_pll),
-        cmocka_unit_test(test_nothing_ready_is_qemu_hsi),
+        cmocka_unit_test(test_nothing_ready_is_hsi_alone),
+        cmocka_unit_test(test_an_rcc_reading_zero_is_an_emulator),
         cmocka_unit_test(test_reset_cause),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

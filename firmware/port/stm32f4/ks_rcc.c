@@ -1,5 +1,7 @@
 #include "ks_rcc.h"
 
+#define CR_HSION (1u << 0)
+#define CR_HSIRDY (1u << 1)
 #define CR_HSEON (1u << 16)
 #define CR_HSERDY (1u << 17)
 #define CR_PLLON (1u << 24)
@@ -26,15 +28,19 @@ static int wait_for(volatile uint32_t *reg, uint32_t mask, uint32_t want, const 
 
 ks_clocks ks_rcc_clock_init(ks_rcc_regs *rcc, volatile uint32_t *flash_acr, uint32_t hse_hz, const ks_rcc_wait *w)
 {
-    ks_clocks hsi = {KS_CLOCK_HSI, HSI_HZ, HSI_HZ, HSI_HZ};
+    ks_clocks hsi = {KS_CLOCK_HSI, HSI_HZ, HSI_HZ, HSI_HZ}, pll = {KS_CLOCK_PLL_HSI, 168000000u, 42000000u, 84000000u};
+    if ((rcc->CR & (CR_HSION | CR_HSIRDY)) == 0) { /* the chip runs on HSI after reset: no RCC here */
+        pll.source = KS_CLOCK_NO_RCC;
+        return pll;
+    }
     uint32_t pllm = HSI_HZ / 1000000u, src = 0;
-    ks_clock_source source = KS_CLOCK_PLL_HSI;
+
     if (hse_hz >= 4000000u && hse_hz <= 26000000u && hse_hz % 1000000u == 0) {
         rcc->CR |= CR_HSEON;
         if (wait_for(&rcc->CR, CR_HSERDY, CR_HSERDY, w) == 0) {
             pllm = hse_hz / 1000000u;
             src = PLLCFGR_SRC_HSE;
-            source = KS_CLOCK_PLL_HSE;
+            pll.source = KS_CLOCK_PLL_HSE;
         } else {
             rcc->CR &= ~CR_HSEON;
         }
@@ -52,8 +58,7 @@ ks_clocks ks_rcc_clock_init(ks_rcc_regs *rcc, volatile uint32_t *flash_acr, uint
         rcc->CR &= ~(CR_PLLON | CR_HSEON);
         return hsi;
     }
-    ks_clocks c = {source, 168000000u, 42000000u, 84000000u};
-    return c;
+    return pll;
 }
 
 const char *ks_clock_source_name(ks_clock_source s)
@@ -62,6 +67,7 @@ const char *ks_clock_source_name(ks_clock_source s)
     case KS_CLOCK_PLL_HSE: return "PLL from HSE";
     case KS_CLOCK_PLL_HSI: return "PLL from HSI (no crystal)";
     case KS_CLOCK_HSI: return "HSI alone (no PLL)";
+    case KS_CLOCK_NO_RCC: return "no RCC (an emulator)";
     }
     return "?";
 }

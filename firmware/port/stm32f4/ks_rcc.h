@@ -1,7 +1,8 @@
 /* Clock tree and reset cause of the STM32F405 (RM0090 chapters 6-7): SYSCLK 168 MHz from the PLL fed
- * by the crystal (HSE), else by the internal 16 MHz oscillator (HSI), else HSI alone -- which is what
- * QEMU, modelling no RCC (no ready bits ever), ends on: one code path, the result says what it got.
- * Register blocks by pointer: host-testable. */
+ * by the crystal (HSE), else by the internal 16 MHz oscillator (HSI), else HSI alone. An RCC that
+ * reads all zero (HSI neither on nor ready, impossible on a running chip) is QEMU, which models no RCC
+ * but runs its CPU and SysTick as at 168 MHz: the result says so. Register blocks by pointer:
+ * host-testable. */
 #ifndef KS_RCC_H
 #define KS_RCC_H
 
@@ -22,7 +23,7 @@ typedef struct {
     volatile uint32_t BDCR, CSR;                           /* 0x70 */
 } ks_rcc_regs;
 
-typedef enum { KS_CLOCK_PLL_HSE, KS_CLOCK_PLL_HSI, KS_CLOCK_HSI } ks_clock_source;
+typedef enum { KS_CLOCK_PLL_HSE, KS_CLOCK_PLL_HSI, KS_CLOCK_HSI, KS_CLOCK_NO_RCC } ks_clock_source;
 
 typedef struct {
     ks_clock_source source;
