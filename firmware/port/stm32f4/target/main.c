@@ -1,9 +1,10 @@
-/* kinsync-stm32f405: for now the clock tree and the boot banner on USART1 (PA9 TX, PA10 RX, 115200
- * 8N1): reset cause and the clock reached. The control loop on bxCAN (and on SLCAN in the QEMU build)
- * comes next. */
+/* kinsync-stm32f405: for now the clock tree, the boot banner on USART1 (PA9 TX, PA10 RX, 115200 8N1:
+ * reset cause and the clock reached) and the 100 Hz period from SysTick, reported every 100 periods.
+ * The control loop on bxCAN (and on SLCAN in the QEMU build) comes next. */
 #include <stdint.h>
 
 #include "ks_rcc.h"
+#include "ks_systick.h"
 #include "ks_usart.h"
 
 #ifndef KS_HSE_HZ
@@ -15,6 +16,17 @@
 #define GPIOA_MODER (*(volatile uint32_t *)0x40020000u)
 #define GPIOA_AFRH (*(volatile uint32_t *)0x40020024u)
 #define USART1 ((ks_usart_regs *)0x40011000u)
+#define SYSTICK ((ks_systick_regs *)0xE000E010u)
+#define PERIOD_US 10000u
+
+static ks_systick period;
+static volatile uint32_t periods; /* written by the interrupt only */
+
+void ks_systick_handler(void);
+void ks_systick_handler(void)
+{
+    if (ks_systick_isr(&period)) periods = periods + 1u;
+}
 
 static void usart1_pins(void)
 {
@@ -55,6 +67,17 @@ int main(void)
     put(", ");
     put_uint(clk.sysclk_hz / 1000000u);
     put(" MHz)\r\n");
-    for (;;) {
+    if (ks_systick_plan(&period, clk.sysclk_hz, PERIOD_US) != 0) {
+        put("kinsync-stm32f405: no SysTick period for this clock\r\n");
+        for (;;) {
+        }
+    }
+    ks_systick_start(SYSTICK, &period);
+    for (uint32_t reported = 0;;) {
+        if (periods - reported < 100u) continue;
+        reported += 100u;
+        put("kinsync-stm32f405: periods ");
+        put_uint(reported);
+        put("\r\n");
     }
 }

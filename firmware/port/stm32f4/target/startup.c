@@ -6,6 +6,7 @@ extern uint32_t _stack_top, _data_load, _data_start, _data_end, _bss_start, _bss
 int main(void);
 void ks_reset_handler(void);
 void ks_default_handler(void);
+void ks_systick_handler(void) __attribute__((weak, alias("ks_default_handler"))); /* main.c's, if any */
 
 #define SCB_CPACR (*(volatile uint32_t *)0xE000ED88u)
 #define KS_VECTORS (16 + 82)
@@ -32,5 +33,7 @@ void ks_default_handler(void)
 __attribute__((section(".isr_vector"), used)) static void (*const vectors[KS_VECTORS])(void) = {
     [0] = (void (*)(void))&_stack_top,
     [1] = ks_reset_handler,
-    [2 ... KS_VECTORS - 1] = ks_default_handler,
+    [2 ... 14] = ks_default_handler,
+    [15] = ks_systick_handler,
+    [16 ... KS_VECTORS - 1] = ks_default_handler,
 };
