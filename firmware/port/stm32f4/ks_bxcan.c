@@ -2,6 +2,8 @@
 
 #include <string.h>
 
+#include "ks_wait.h"
+
 /* RM0090 32.9: the bits this driver uses */
 #define MCR_INRQ (1u << 0)
 #define MCR_TXFP (1u << 2) /* mailboxes leave in request order, not by id: RPDOs before their SYNC */
@@ -37,11 +39,7 @@ const unsigned ks_bxcan_firmware_ids_n = sizeof ks_bxcan_firmware_ids / sizeof k
 
 static int wait_inak(ks_bxcan *d, bool set)
 {
-    for (uint32_t i = 0; i < WAIT_LOOPS; i++) {
-        if (((d->r->MSR & MSR_INAK) != 0) == set) return 0;
-        if (d->settle) d->settle(d->ctx);
-    }
-    return -1;
+    return ks_wait_bits(&d->r->MSR, MSR_INAK, set ? MSR_INAK : 0u, WAIT_LOOPS, d->settle, d->ctx);
 }
 
 static uint32_t filter16(const ks_bxcan_accept *a)

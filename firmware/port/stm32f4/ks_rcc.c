@@ -1,5 +1,7 @@
 #include "ks_rcc.h"
 
+#include "ks_wait.h"
+
 #define CR_HSION (1u << 0)
 #define CR_HSIRDY (1u << 1)
 #define CR_HSEON (1u << 16)
@@ -19,11 +21,7 @@
 
 static int wait_for(volatile uint32_t *reg, uint32_t mask, uint32_t want, const ks_rcc_wait *w)
 {
-    for (uint32_t i = 0; i < WAIT_LOOPS; i++) {
-        if ((*reg & mask) == want) return 0;
-        if (w && w->settle) w->settle(w->ctx);
-    }
-    return -1;
+    return ks_wait_bits(reg, mask, want, WAIT_LOOPS, w ? w->settle : 0, w ? w->ctx : 0);
 }
 
 ks_clocks ks_rcc_clock_init(ks_rcc_regs *rcc, volatile uint32_t *flash_acr, uint32_t hse_hz, const ks_rcc_wait *w)
