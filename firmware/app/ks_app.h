@@ -29,6 +29,7 @@ typedef struct {
     ks_co_config co;               /* joint-bus timing */
     uint32_t (*clock)(void *ctx);  /* reads the clock, for the loop time; NULL: not measured */
     void *clock_ctx;
+    void (*watchdog_test)(void);   /* KS_LINK_CMD_WATCHDOG_TEST: the port stops its loop; NULL: no watchdog, refused */
 } ks_app_config;
 
 typedef struct {

@@ -141,6 +141,10 @@ void ks_app_command(ks_app *a, const ks_can_frame *f)
             rc = ks_planner_set_params(&a->pl, &p) == KS_OK ? 0 : -1;
             break;
         case KS_LINK_CMD_SET_PARAM: rc = set_param(a, &c); break;
+        case KS_LINK_CMD_WATCHDOG_TEST: /* never while the robot moves under control */
+            rc = (a->cfg.watchdog_test && a->state != KS_LINK_STATE_RUN && a->state != KS_LINK_STATE_HOLD) ? 0 : -1;
+            if (rc == 0) a->cfg.watchdog_test();
+            break;
         default: break;
         }
     }

@@ -3,7 +3,8 @@
 
 #include <string.h>
 
-static const char *const cmd_names[] = {NULL, "start", "stop", "hold", "fault_reset", "set_mode", "set_param"};
+static const char *const cmd_names[] = {NULL, "start", "stop", "hold", "fault_reset", "set_mode", "set_param",
+                                             "watchdog_test"};
 static const char *const param_names[] = {NULL, "mu", "lambda", "subbase_gain", "network_eta"};
 static const char *const state_names[] = {"boot", "configure", "enable", "ready", "run", "hold", "fault"};
 static const char *const reason_names[] = {"none",           "drive_silent",   "heartbeat_lost", "drive_fault",
@@ -103,7 +104,8 @@ int ks_link_command_check(const ks_link_command *c)
     case KS_LINK_CMD_START:
     case KS_LINK_CMD_STOP:
     case KS_LINK_CMD_HOLD:
-    case KS_LINK_CMD_FAULT_RESET: return 0;
+    case KS_LINK_CMD_FAULT_RESET:
+    case KS_LINK_CMD_WATCHDOG_TEST: return 0;
     case KS_LINK_CMD_SET_MODE: return (c->method <= 1 && c->network <= 1) ? 0 : -1;
     case KS_LINK_CMD_SET_PARAM:
         return (c->param >= KS_LINK_PARAM_MU && c->param <= KS_LINK_PARAM_NETWORK_ETA && finite(c->value)) ? 0 : -1;

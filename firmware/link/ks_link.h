@@ -36,7 +36,8 @@ enum {
     KS_LINK_CMD_HOLD = 3,
     KS_LINK_CMD_FAULT_RESET = 4,
     KS_LINK_CMD_SET_MODE = 5,  /* Method, Network */
-    KS_LINK_CMD_SET_PARAM = 6  /* Param, Value */
+    KS_LINK_CMD_SET_PARAM = 6, /* Param, Value */
+    KS_LINK_CMD_WATCHDOG_TEST = 7 /* stop the loop to prove the watchdog resets it (not in RUN or HOLD) */
 };
 /* LINK_COMMAND.Param (KS_LINK_CMD_SET_PARAM) */
 enum { KS_LINK_PARAM_MU = 1, KS_LINK_PARAM_LAMBDA = 2, KS_LINK_PARAM_SUBBASE_GAIN = 3, KS_LINK_PARAM_NETWORK_ETA = 4 };

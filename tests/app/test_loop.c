@@ -242,6 +242,35 @@ static void test_stale_target(void **state)
     assert_int_equal(rig.app.state, KS_LINK_STATE_RUN);
 }
 
+static int watchdog_tests;
+static void count_watchdog_test(void) { watchdog_tests++; }
+
+/* KS_LINK_CMD_WATCHDOG_TEST: refused by a port without a watchdog, and while the robot runs under
+ * control; outside RUN and HOLD the port's hook is called once. */
+static void test_watchdog_test_command(void **state)
+{
+    (void)state;
+    start_rig();
+    uint32_t refused = rig.app.n.commands_refused;
+    watchdog_tests = 0;
+    rig_send_command(&rig, KS_LINK_CMD_WATCHDOG_TEST);
+    rig_run(&rig, 20000u);
+    assert_int_equal(rig.app.n.commands_refused, refused + 1); /* no hook */
+    rig.app.cfg.watchdog_test = count_watchdog_test;
+    rig_send_command(&rig, KS_LINK_CMD_WATCHDOG_TEST);
+    rig_run(&rig, 20000u);
+    assert_int_equal(rig.app.n.commands_refused, refused + 2); /* in RUN */
+    assert_int_equal(watchdog_tests, 0);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_RUN);
+    rig_send_command(&rig, KS_LINK_CMD_STOP);
+    rig_run(&rig, 20000u);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_READY);
+    rig_send_command(&rig, KS_LINK_CMD_WATCHDOG_TEST);
+    rig_run(&rig, 20000u);
+    assert_int_equal(watchdog_tests, 1);
+    assert_int_equal(rig.app.n.commands_refused, refused + 2);
+}
+
 static void test_malformed_burst(void **state)
 {
     (void)state;
@@ -271,6 +300,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_teardown(test_reach, teardown),
+        cmocka_unit_test_teardown(test_watchdog_test_command, teardown),
         cmocka_unit_test_teardown(test_silent_drive, teardown),
         cmocka_unit_test_teardown(test_nmt_stopped, teardown),
         cmocka_unit_test_teardown(test_heartbeat_lost, teardown),

@@ -414,7 +414,7 @@ static void test_command_check(void **state)
     (void)state;
     for (unsigned cmd = 0; cmd < 256; cmd++) {
         ks_link_command c = {.command = (uint8_t)cmd, .param = 1, .value = 0.5f};
-        assert_int_equal(ks_link_command_check(&c), (cmd >= 1 && cmd <= 6) ? 0 : -1);
+        assert_int_equal(ks_link_command_check(&c), (cmd >= 1 && cmd <= 7) ? 0 : -1);
     }
     ks_link_command c = {.command = KS_LINK_CMD_SET_MODE, .method = 1, .network = 1};
     assert_int_equal(ks_link_command_check(&c), 0);
@@ -449,7 +449,8 @@ static void test_names(void **state)
     (void)state;
     assert_string_equal(ks_link_cmd_name(KS_LINK_CMD_FAULT_RESET), "fault_reset");
     assert_string_equal(ks_link_cmd_name(0), "unknown");
-    assert_string_equal(ks_link_cmd_name(7), "unknown");
+    assert_string_equal(ks_link_cmd_name(7), "watchdog_test");
+    assert_string_equal(ks_link_cmd_name(8), "unknown");
     assert_string_equal(ks_link_param_name(KS_LINK_PARAM_SUBBASE_GAIN), "subbase_gain");
     assert_string_equal(ks_link_param_name(0), "unknown");
     assert_string_equal(ks_link_state_name(KS_LINK_STATE_HOLD), "hold");

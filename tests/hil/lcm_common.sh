@@ -10,9 +10,10 @@ task_field() {   # task_field FILE KEY: a top-level field of a task file, number
 print(",".join(repr(float(x)) for x in v) if isinstance(v, list) else v)' "$1" "$2"
 }
 
-# rig_lcm_task TASK: runs host/tasks/TASK.json end to end and judges it.
+# rig_lcm_task TASK [FILE]: runs host/tasks/TASK.json (or FILE, a variant of it) end to end and
+# judges it as TASK.
 rig_lcm_task() {
-  local task=$1 file=$REPO/host/tasks/$1.json start duration
+  local task=$1 file=${2:-$REPO/host/tasks/$1.json} start duration
   start=$(task_field "$file" start) || hil_fail "cannot read the start configuration of $file"
   duration=$(task_field "$file" duration) || hil_fail "cannot read the duration of $file"
   # the log goes to the guest's tmpfs while it runs (as candump's does), then to $OUT
@@ -27,15 +28,14 @@ rig_lcm_task() {
   # queue, so a publisher that migrates between CPUs can have its messages logged out of order.
   hil_start gateway taskset -c 0 chrt -f 45 "$bin/host/gateway/kinsync-gateway" --can "$CAN" --robot dual_arm_13 --task "$file" --autostart
   hil_check "gateway up" hil_wait_log gateway 'waiting for FW_STATUS' 20
-  rig_fw
-  hil_check "firmware configured the drives (READY)" hil_wait_log fw 'state ready' 30
+  rig_fw_up
   # the generator would outlive the run by 20 s: the firmware is stopped while poses still flow
   local run_s
   run_s=$(awk -v r="$REACH_S" -v d="$duration" 'BEGIN { print r + d + 0.5 }')
   hil_start taskgen taskset -c 0 chrt -f 40 "$bin/host/taskgen/kinsync-taskgen" --task "$file" --hold "$REACH_S" \
     --duration "$(awk -v d="$duration" 'BEGIN { print d + 20 }')"
   sleep "$run_s"
-  hil_stop fw 5
+  rig_fw_down
   hil_stop taskgen 5
   hil_stop gateway 5
   hil_stop drives 5
@@ -47,6 +47,7 @@ rig_lcm_task() {
   [ -s "$OUT/buscheck.json" ] && hil_result bus "$(cat "$OUT/buscheck.json")"
   [ $bus -eq 0 ] || hil_fail "buscheck: $(grep FAIL "$OUT/buscheck.log" | head -3 | tr '\n' ';')"
   python3 "$REPO/tests/hil/lcm_judge.py" "$OUT/run.lcmlog" "$task" --build "$BUILD" --json "$OUT/lcm.json" \
+    --limits "$RIG_LIMITS" \
     >"$OUT/judge.log" 2>&1
   local rc=$?
   [ -s "$OUT/lcm.json" ] && hil_result lcm "$(cat "$OUT/lcm.json")"

@@ -3,7 +3,10 @@
 within the reach limits, every EE tracks its target within the task's limits (lcm_limits.json), no
 message lost, undecodable or out of order on any kinsync channel, no firmware hold or fault.
 
-usage: lcm_judge.py LOG TASK [--build BUILD] [--json FILE]   (exit 1: a check failed)"""
+usage: lcm_judge.py LOG TASK [--build BUILD] [--json FILE] [--limits SET]   (exit 1: a check failed)
+
+SET is the group of task limits in lcm_limits.json: "task" (default; the posix firmware at 100 Hz)
+or "image_task" (the MCU image at its rig rate); both set the same way (docs/rig.md)."""
 import argparse
 import json
 import os
@@ -21,10 +24,12 @@ ap.add_argument("log")
 ap.add_argument("task")
 ap.add_argument("--build", default="build")
 ap.add_argument("--json")
+ap.add_argument("--limits", default="task")
 a = ap.parse_args()
 limits = json.load(open(os.path.join(HERE, "lcm_limits.json")))
-if a.task not in limits["task"]:
-    sys.exit(f"lcm_judge: no limits for task {a.task} in {HERE}/lcm_limits.json")
+if a.task not in limits.get(a.limits, {}):
+    sys.exit(f"lcm_judge: no {a.limits} limits for task {a.task} in {HERE}/lcm_limits.json")
+task_limits = limits[a.limits][a.task]
 try:
     s = summarize(a.log, a.build)[0]
 except LogError as e:
@@ -49,7 +54,7 @@ def bound(lim, key, i):
     return v[i] if isinstance(v, list) else v
 
 
-for phase, lim in (("reach_end", limits["reach"]), ("task", limits["task"][a.task])):
+for phase, lim in (("reach_end", limits["reach"]), ("task", task_limits)):
     for i, (ee, e) in enumerate((s[phase] or {}).items()):
         p, r = bound(lim, "pos_m", i), bound(lim, "rot_rad", i)
         need(e["max_pos_err_m"] <= p, f"{phase} {ee}: position error {e['max_pos_err_m']:.6f} m > {p}")
@@ -57,7 +62,7 @@ for phase, lim in (("reach_end", limits["reach"]), ("task", limits["task"][a.tas
     need(bool(s[phase]), f"no {phase} phase in the log")
 fw_faults = [f for f in s["faults"] if " firmware:" in f]
 need(not fw_faults, f"firmware held or faulted: {fw_faults[:3]}")
-s["limits"] = {"reach": limits["reach"], "task": limits["task"][a.task]}
+s["limits"] = {"reach": limits["reach"], "task": task_limits, "set": a.limits}
 s["failures"] = failures
 text = json.dumps(s, indent=1)
 if a.json:

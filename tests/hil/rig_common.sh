@@ -23,18 +23,27 @@ rig_drives() {
 # then silent for the firmware on the other one. docs/rig.md.
 SILENT_PERIODS=10
 
+RIG_LIMITS=task   # the group of tracking limits in tests/hil/lcm_limits.json (image_common.sh: image_task)
+
 # rig_fw: the posix firmware for dual_arm_13 at 100 Hz.
 rig_fw() {
   hil_start fw chrt -f 50 "$FW" --can "$CAN" --robot dual_arm_13 --rate 100 --silent-periods $SILENT_PERIODS
 }
+
+# The firmware under test, started once the drives run and stopped before them: the posix build
+# here; tests/hil/image_common.sh redefines both for the MCU image.
+rig_fw_up() {
+  rig_fw
+  hil_check "firmware configured the drives (READY)" hil_wait_log fw 'state ready' 30
+}
+rig_fw_down() { hil_running fw && hil_stop fw 5; }
 
 # rig_start [JOINTSIM OPTION]...: drives, firmware, sender; returns once the planner runs.
 rig_start() {
   local start
   start=$("$LINKSEND" --task carry --print-start) || hil_fail "linksend --print-start failed"
   rig_drives "$start" "$@"
-  rig_fw
-  hil_check "firmware configured the drives (READY)" hil_wait_log fw 'state ready' 30
+  rig_fw_up
   hil_start sender chrt -f 40 "$LINKSEND" --can "$CAN" --task carry --duration 90 --results "$OUT/linksend.json"
   hil_check "planner running (RUN)" hil_wait_log sender 'state run' 20
 }
@@ -55,7 +64,7 @@ rig_wait_errors() {
 # rig_judge [BUSCHECK OPTION]...: stops the firmware (while poses still flow), the sender and the
 # drives, then checks the log; records the sender's and buscheck's results.
 rig_judge() {
-  hil_running fw && hil_stop fw 5
+  rig_fw_down
   hil_stop sender 5
   hil_stop drives 5
   [ -s "$OUT/linksend.json" ] && hil_result linksend "$(cat "$OUT/linksend.json")"

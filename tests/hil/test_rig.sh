@@ -3,7 +3,9 @@
 # default smoke) and the rig's self-tests fail_selftest (exits 1) and hang_selftest (outlives its
 # 3 s limit) as expected failures, into $BUILD/hil/. Checks the exit status and summary.json:
 # every scenario passed, smoke's frames all seen, the LCM scenarios' logs decoded by the Java classes
-# lcm-spy loads (tools/spy/logcheck.sh), the self-tests failed for their own reasons.
+# lcm-spy loads (tools/spy/logcheck.sh), the MCU image (QEMU build, --image) was the firmware on
+# the bus of the image_* scenarios (and its watchdog reset it and said so), the self-tests failed
+# for their own reasons.
 # (That a failing scenario makes tools/hil/run exit 1 is checked by test_runner.sh.)
 set -u
 cd "$(dirname "$0")/../.." || exit 1
@@ -12,7 +14,7 @@ scenarios=${HIL_SCENARIOS:-smoke}
 out=$build/hil
 
 # shellcheck disable=SC2086  # the scenario list is words
-tools/hil/run --build "$build" --out "$out" $scenarios \
+tools/hil/run --build "$build" --out "$out" --image "$build/fw/kinsync-stm32f405-qemu.elf" $scenarios \
   --expect-fail fail_selftest --expect-fail hang_selftest
 rc=$?
 
@@ -48,11 +50,25 @@ if "smoke" in names:
 import subprocess
 for n in names:
     log = os.path.join(out, n, "run.lcmlog")
-    if n.startswith("lcm_"):
+    if n.startswith("lcm_") or n == "image_carry":
         r = subprocess.run(["tools/spy/logcheck.sh", "--log", log, "--json", os.path.join(out, n, "logcheck.json"),
                             "--require", "OBJECT_POSES,PLANNER_STATUS,EE_STATE,JOINT_STATE"],
                            capture_output=True, text=True)
         check(r.returncode == 0, f"{n}: the Java classes decode the LCM log, nothing lost ({r.stdout.strip().splitlines()[-1:]})")
+img = d.get("image") or {}
+check(img.get("boots", 0) >= 1 and "no RCC (an emulator)" in (img.get("first_boot") or ""),
+      f"the MCU image booted in qemu-system-arm ({img.get('first_boot')})")
+for n in names:
+    if n.startswith("image_"):
+        r = s[n]["results"]
+        check((r.get("image_frames_from") or 0) > 100 and (r.get("image_frames_to") or 0) > 100
+              and r.get("posix_firmware_processes") == 0,
+              f"{n}: the image was the firmware on the bus ({r.get('image_frames_from')} frames from it, "
+              f"{r.get('image_frames_to')} to it, {r.get('posix_firmware_processes')} posix firmware processes)")
+if "image_watchdog" in names:
+    r = s["image_watchdog"]["results"]
+    check("loop watchdog: the main loop stopped" in (r.get("watchdog_boot") or ""),
+          f"image_watchdog: the reboot reports the loop watchdog ({r.get('watchdog_boot')})")
 f = s["fail_selftest"]
 check(f["result"] == "fail" and f["exit_status"] == 1 and f["as_expected"], "fail_selftest failed with exit status 1")
 check((f["reason"] or "").startswith("deliberate failure"), f"fail_selftest reason is its own ({f['reason']})")

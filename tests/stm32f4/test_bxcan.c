@@ -206,7 +206,7 @@ static void test_tx_ring_full_refuses(void **state)
     static ks_bxcan d;
     assert_int_equal(start(&m, &d), 0);
     ks_can_frame f = frame(0x201, 8);
-    for (unsigned k = 0; k < KS_CAN_RING_SIZE; k++) assert_int_equal(ks_bxcan_send(&d, &f), 0);
+    for (unsigned k = 0; k < KS_BXCAN_RING; k++) assert_int_equal(ks_bxcan_send(&d, &f), 0);
     assert_int_equal(ks_bxcan_send(&d, &f), -1);
     assert_int_equal(d.n.tx_refused, 1);
 }
@@ -244,12 +244,12 @@ static void test_fifo0_reads(void **state)
     assert_int_equal(d.n.rx_overruns, 1);
     assert_int_equal(ks_bxcan_recv(&d, &f), 0);
     /* a full ring drops and counts */
-    for (unsigned k = 0; k < KS_CAN_RING_SIZE + 2; k++) {
+    for (unsigned k = 0; k < KS_BXCAN_RING + 2; k++) {
         put_rx(&m, 0x701u << 21, 1, 5, 0);
         ks_bxcan_rx0_isr(&d);
     }
     assert_int_equal(d.n.rx_dropped, 2);
-    assert_int_equal(d.n.rx, KS_CAN_RING_SIZE + 4);
+    assert_int_equal(d.n.rx, KS_BXCAN_RING + 4);
 }
 
 static void test_bus_off_recovery(void **state)

@@ -21,22 +21,20 @@ static void test_brr_matches_rm0090(void **state)
     assert_int_equal(ks_usart_brr(16000000u, 115200u), 8u << 4 | 11u);
 }
 
-static void test_init_and_write(void **state)
+static void test_init(void **state)
 {
     (void)state;
     ks_usart_regs u = {.SR = 0xC0u}; /* reset: TXE, TC */
     ks_usart_init(&u, 16000000u, 115200u);
     assert_int_equal(u.CR1, (1u << 13) | (1u << 3) | (1u << 2)); /* UE, TE, RE; 8N1 */
     assert_int_equal(u.BRR, 0x8Bu);
-    ks_usart_write(&u, "ok", 2);
-    assert_int_equal(u.DR, 'k'); /* the last byte written */
 }
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_brr_matches_rm0090),
-        cmocka_unit_test(test_init_and_write),
+        cmocka_unit_test(test_init),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

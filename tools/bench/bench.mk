@@ -1,4 +1,5 @@
-# tools/bench: make bench prints planner period timings, ours against a KDL baseline.
+# tools/bench: make bench prints planner period timings, ours against a KDL baseline, then the
+# period's instructions and estimated cycles on the STM32F405 image in QEMU (image_bench.py).
 BENCH_SRC := tools/bench/bench.cpp tools/sim/scenarios.cpp $(TASK_SRC) $(KDLREF_SRC)
 BENCH := $(BUILD)/rel/tools/bench/kinsync-bench
 
@@ -8,5 +9,7 @@ $(BENCH): $(call objs,rel,$(BENCH_SRC)) $(call objs,rel,$(CORE_SRC) $(ROBOT_C))
 	$(CXX) -o $@ $^ $(KDLREF_LIBS) -lm
 
 .PHONY: bench
-bench: $(BENCH)
+bench: $(BENCH) $(FW_BENCH_IMAGE).elf
 	$(BENCH)
+	@echo
+	tools/bench/image_bench.py $(FW_BENCH_IMAGE).elf

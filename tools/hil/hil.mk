@@ -9,10 +9,13 @@
 # make test runs them too (tests/hil/test_rig.sh), in the same single boot as the rig's self-tests.
 # reach, silent_drive, malformed: issue 3's scenarios (a), (b), (c) on dual_arm_13 (tests/hil/rig_common.sh)
 # lcm_TASK: issue 4's LCM scenarios, task generator -> gateway -> firmware (tests/hil/lcm_common.sh)
-HIL_OWN := smoke reach silent_drive malformed lcm_carry lcm_pliers lcm_rudder lcm_wrench
+# image_*: the MCU image (QEMU build) as the firmware (tests/hil/image_common.sh): the rig runs it
+# with --image. image_carry is not in the list yet: its tracking error spikes in some runs
+# (docs/rig.md); make hil-image_carry runs it.
+HIL_OWN := smoke reach silent_drive malformed lcm_carry lcm_pliers lcm_rudder lcm_wrench image_watchdog
 HIL_SCENARIOS := $(HIL_OWN) $(filter-out $(HIL_OWN),$(HIL_SCENARIOS))
-HIL_DEPS += $(JOINTSIM) $(FW_POSIX) $(LINKSEND) $(BUSCHECK) $(GATEWAY) $(TASKGEN) $(LCMTYPES_PY)
-HIL_RUN := tools/hil/run
+HIL_DEPS += $(JOINTSIM) $(FW_POSIX) $(LINKSEND) $(BUSCHECK) $(GATEWAY) $(TASKGEN) $(LCMTYPES_PY) $(FW_QEMU_IMAGE).elf
+HIL_RUN := tools/hil/run --image $(FW_QEMU_IMAGE).elf
 
 .PHONY: hil hil-kernel
 hil: $(HIL_DEPS) | $(DEPS_STAMP)

@@ -75,8 +75,8 @@ int ks_bxcan_init(ks_bxcan *d, ks_bxcan_regs *r, const ks_bxcan_timing *t, const
     d->pend_tx = pend_tx;
     d->settle = settle;
     d->ctx = ctx;
-    ks_can_ring_init(&d->tx);
-    ks_can_ring_init(&d->rx);
+    ks_ring_init(&d->tx, d->tx_slot, sizeof d->tx_slot[0], KS_BXCAN_RING);
+    ks_ring_init(&d->rx, d->rx_slot, sizeof d->rx_slot[0], KS_BXCAN_RING);
     if (n == 0 || n > KS_BXCAN_MAX_ACCEPT) return -1;
     r->MCR = MCR_INRQ; /* leaves sleep, requests initialisation; debug freeze, ABOM, NART, TXFP cleared */
     if (wait_inak(d, true) != 0) return -1;
@@ -90,7 +90,7 @@ int ks_bxcan_init(ks_bxcan *d, ks_bxcan_regs *r, const ks_bxcan_timing *t, const
 
 int ks_bxcan_send(ks_bxcan *d, const ks_can_frame *f)
 {
-    if (ks_can_ring_put(&d->tx, f) != 0) {
+    if (ks_ring_put(&d->tx, f, 1u) != 0) {
         d->n.tx_refused++;
         return -1;
     }
@@ -98,7 +98,7 @@ int ks_bxcan_send(ks_bxcan *d, const ks_can_frame *f)
     return 0;
 }
 
-int ks_bxcan_recv(ks_bxcan *d, ks_can_frame *f) { return ks_can_ring_take(&d->rx, f); }
+int ks_bxcan_recv(ks_bxcan *d, ks_can_frame *f) { return ks_ring_take(&d->rx, f); }
 
 static uint32_t bytes_le(const uint8_t *b) { return b[0] | (uint32_t)b[1] << 8 | (uint32_t)b[2] << 16 | (uint32_t)b[3] << 24; }
 
@@ -116,7 +116,7 @@ void ks_bxcan_tx_isr(ks_bxcan *d)
     if (d->in_bus_off) return;
     for (unsigned m = 0; m < 3u; m++) {
         ks_can_frame f;
-        if (!(tsr & TSR_TME(m)) || ks_can_ring_take(&d->tx, &f) != 1) continue;
+        if (!(tsr & TSR_TME(m)) || ks_ring_take(&d->tx, &f) != 1) continue;
         uint8_t dlc = f.dlc > 8 ? 8 : f.dlc;
         r->tx[m].TDTR = dlc;
         r->tx[m].TDLR = bytes_le(&f.data[0]);
@@ -146,7 +146,7 @@ void ks_bxcan_rx0_isr(ks_bxcan *d)
         r->RF0R = RF0R_RFOM0; /* release the FIFO slot */
         d->n.rx++;
         if (rir & (RIR_IDE | RIR_RTR)) d->n.rx_ignored++;
-        else if (ks_can_ring_put(&d->rx, &f) != 0) d->n.rx_dropped++;
+        else if (ks_ring_put(&d->rx, &f, 1u) != 0) d->n.rx_dropped++;
     }
     if (overrun) {
         d->n.rx_overruns++;

@@ -10,7 +10,7 @@
 
 #include "ks_bxcan_timing.h"
 #include "ks_can.h"
-#include "ks_can_ring.h"
+#include "ks_ring.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -52,6 +52,7 @@ extern const unsigned ks_bxcan_firmware_ids_n;
 
 #define KS_BXCAN_MAX_ACCEPT 28u /* two 16-bit rules per filter bank, CAN1's 14 banks */
 #define KS_BXCAN_BUS_OFF_HOLDOFF_US 100000u
+#define KS_BXCAN_RING 64u /* frames each way between the interrupts and the loop, a power of two */
 
 typedef struct {
     uint32_t tx_ok, tx_failed;   /* mailboxes that completed with TXOK, or with an error or lost arbitration */
@@ -66,8 +67,9 @@ typedef struct {
 
 typedef struct {
     ks_bxcan_regs *r;
-    ks_can_ring tx;              /* main loop -> TX interrupt */
-    ks_can_ring rx;              /* RX interrupt -> main loop */
+    ks_ring tx;                  /* main loop -> TX interrupt */
+    ks_ring rx;                  /* RX interrupt -> main loop */
+    ks_can_frame tx_slot[KS_BXCAN_RING], rx_slot[KS_BXCAN_RING];
     void (*pend_tx)(void *ctx);  /* makes the TX interrupt run (NVIC set-pending); the only mailbox writer */
     void (*settle)(void *ctx);   /* called while waiting for the controller: a model's step, NULL on hardware */
     void *ctx;

@@ -1,6 +1,5 @@
 #include "ks_usart.h"
 
-#define SR_TXE (1u << 7)
 #define CR1_UE (1u << 13)
 #define CR1_TE (1u << 3)
 #define CR1_RE (1u << 2)
@@ -15,13 +14,4 @@ void ks_usart_init(ks_usart_regs *u, uint32_t pclk_hz, uint32_t baud)
     u->CR1 = 0;
     u->BRR = ks_usart_brr(pclk_hz, baud);
     u->CR1 = CR1_UE | CR1_TE | CR1_RE;
-}
-
-void ks_usart_write(ks_usart_regs *u, const char *s, unsigned n)
-{
-    for (unsigned i = 0; i < n; i++) {
-        while (!(u->SR & SR_TXE)) {
-        }
-        u->DR = (uint8_t)s[i];
-    }
 }

@@ -1,5 +1,5 @@
-/* Polled USART transmit for the STM32F405 (RM0090 chapter 30): the boot banner and, in the QEMU
- * build, the line that carries CAN as SLCAN. Register block by pointer: host-testable. */
+/* USART set-up for the STM32F405 (RM0090 chapter 30): baud divider and enable; ks_serial.c drives
+ * it. Register block by pointer: host-testable. */
 #ifndef KS_USART_H
 #define KS_USART_H
 
@@ -19,9 +19,6 @@ uint32_t ks_usart_brr(uint32_t pclk_hz, uint32_t baud);
 
 /* Enables transmitter and receiver at baud, 8N1. */
 void ks_usart_init(ks_usart_regs *u, uint32_t pclk_hz, uint32_t baud);
-
-/* Writes n bytes, each when the data register is empty (TXE). */
-void ks_usart_write(ks_usart_regs *u, const char *s, unsigned n);
 
 #ifdef __cplusplus
 }

@@ -1,83 +1,154 @@
-/* kinsync-stm32f405: for now the clock tree, the boot banner on USART1 (PA9 TX, PA10 RX, 115200 8N1:
- * reset cause and the clock reached) and the 100 Hz period from SysTick, reported every 100 periods.
- * The control loop on bxCAN (and on SLCAN in the QEMU build) comes next. */
-#include <stdint.h>
+/* kinsync-stm32f405: the firmware/app control loop on the MCU. Clock tree, console banner (reset
+ * cause, clock, bus, robot, rate), the period and microsecond clock from SysTick (1 ms sub-ticks wake
+ * the loop for its deadlines), the bus from board.h, then the same calls as the posix port: frames
+ * to ks_app_on_frame, ks_app_period at each period start, ks_app_poll; a status line each second. */
+#include <stdio.h>
 
-#include "ks_rcc.h"
+#include "board.h"
+#include "ks_app.h"
+#include "ks_robots.h"
 #include "ks_systick.h"
-#include "ks_usart.h"
+#include "fault.h"
+#include "stack.h"
+#include "watchdog.h"
 
 #ifndef KS_HSE_HZ
 #define KS_HSE_HZ 8000000u /* the board's crystal; make firmware HSE_HZ=... for another */
 #endif
+#ifndef KS_RATE_HZ
+#define KS_RATE_HZ 100u
+#endif
+#ifndef KS_ROBOT
+#define KS_ROBOT "dual_arm_13"
+#endif
+#ifndef KS_SILENT_PERIODS
+#define KS_SILENT_PERIODS 0u /* HOLD when a drive's feedback is missing this many periods; 0: the app's default */
+#endif
+#ifndef KS_DEADLINE_PERCENT
+#define KS_DEADLINE_PERCENT 0u /* of the period: plan with the feedback in by then; 0: the app's default */
+#endif
 
-#define RCC ((ks_rcc_regs *)0x40023800u)
 #define FLASH_ACR ((volatile uint32_t *)0x40023C00u)
-#define GPIOA_MODER (*(volatile uint32_t *)0x40020000u)
-#define GPIOA_AFRH (*(volatile uint32_t *)0x40020024u)
-#define USART1 ((ks_usart_regs *)0x40011000u)
 #define SYSTICK ((ks_systick_regs *)0xE000E010u)
-#define PERIOD_US 10000u
+#define SCB_ICSR ((volatile uint32_t *)0xE000ED04u)
+#define PERIOD_US (1000000u / KS_RATE_HZ)
+#define SUBTICK_US 1000u
 
-static ks_systick period;
+static ks_systick tick;
 static volatile uint32_t periods; /* written by the interrupt only */
+static ks_app app;
 
+/* SysTick: the stacked frame goes along, for the loop watchdog's record of where the loop was */
 void ks_systick_handler(void);
-void ks_systick_handler(void)
+void ks_systick_tick(const uint32_t *frame);
+__attribute__((naked)) void ks_systick_handler(void) { __asm volatile("mrs r0, msp\n\tb ks_systick_tick"); }
+void ks_systick_tick(const uint32_t *frame)
 {
-    if (ks_systick_isr(&period)) periods = periods + 1u;
+    ks_watchdog_tick(frame);
+    if (ks_systick_isr(&tick)) periods = periods + 1u;
 }
 
-static void usart1_pins(void)
+static volatile int stall_requested; /* KS_LINK_CMD_WATCHDOG_TEST */
+static void watchdog_test(void) { stall_requested = 1; }
+
+static uint32_t now_us(void) { return ks_systick_now_us(&tick, SYSTICK, SCB_ICSR); }
+
+static uint32_t app_clock(void *ctx)
 {
-    RCC->AHB1ENR |= 1u << 0; /* GPIOA */
-    RCC->APB2ENR |= 1u << 4; /* USART1 */
-    GPIOA_MODER = (GPIOA_MODER & ~(0xFu << 18)) | (0xAu << 18); /* PA9, PA10: alternate function */
-    GPIOA_AFRH = (GPIOA_AFRH & ~(0xFFu << 4)) | (0x77u << 4);   /* AF7: USART1 */
+    (void)ctx;
+    return now_us();
 }
 
-static void put(const char *s)
+static void say(const char *text)
 {
-    unsigned n = 0;
-    while (s[n]) n++;
-    ks_usart_write(USART1, s, n);
+    char line[360];
+    int n = snprintf(line, sizeof line, "kinsync-stm32f405: %s", text);
+    ks_board_console(line, n < (int)sizeof line ? (unsigned)n : sizeof line - 1u);
 }
 
-static void put_uint(uint32_t v)
+/* Stops here, telling why each second: nothing can run without a period or a bus. */
+static void halt(const char *why)
 {
-    char b[11];
-    unsigned i = sizeof b;
-    do {
-        b[--i] = (char)('0' + v % 10u);
-        v /= 10u;
-    } while (v && i);
-    ks_usart_write(USART1, &b[i], (unsigned)(sizeof b - i));
+    for (uint32_t told = periods - 1000u;;) {
+        ks_watchdog_kick(); /* stopped on purpose: no reset loop */
+        if (periods - told >= KS_RATE_HZ) {
+            told = periods;
+            say(why);
+        }
+        __asm volatile("wfi");
+    }
+}
+
+static void sleep_until_interrupt_if_idle(uint32_t seen)
+{
+    __asm volatile("cpsid i" ::: "memory");
+    if (periods == seen && ks_board_bus_idle()) __asm volatile("wfi"); /* a pending interrupt still wakes it */
+    __asm volatile("cpsie i" ::: "memory");
 }
 
 int main(void)
 {
-    const char *reset = ks_rcc_reset_cause(RCC);
-    ks_clocks clk = ks_rcc_clock_init(RCC, FLASH_ACR, KS_HSE_HZ, 0);
-    usart1_pins();
-    ks_usart_init(USART1, clk.apb2_hz, 115200u);
-    put("kinsync-stm32f405: boot (reset: ");
-    put(reset);
-    put("; clock: ");
-    put(ks_clock_source_name(clk.source));
-    put(", ");
-    put_uint(clk.sysclk_hz / 1000000u);
-    put(" MHz)\r\n");
-    if (ks_systick_plan(&period, clk.sysclk_hz, PERIOD_US) != 0) {
-        put("kinsync-stm32f405: no SysTick period for this clock\r\n");
-        for (;;) {
-        }
+    static char fault[160];
+    const char *reset = ks_rcc_reset_cause(KS_RCC); /* read, and cleared, in any case */
+    if (ks_fault_take(fault, sizeof fault)) reset = fault;
+    ks_clocks clk = ks_rcc_clock_init(KS_RCC, FLASH_ACR, KS_HSE_HZ, 0);
+    ks_board_console_start(&clk);
+    char text[320];
+    snprintf(text, sizeof text, "boot (reset: %s; clock: %s, %lu MHz)", reset, ks_clock_source_name(clk.source),
+             (unsigned long)(clk.sysclk_hz / 1000000u));
+    say(text);
+    const ks_model *model = ks_robot_find(KS_ROBOT);
+    if (!model) halt("no robot " KS_ROBOT " built in");
+    if (ks_systick_plan(&tick, clk.sysclk_hz, PERIOD_US, SUBTICK_US) != 0) halt("no SysTick period for this clock");
+    ks_systick_start(SYSTICK, &tick);
+    ks_watchdog_start(PERIOD_US / tick.subticks);
+    const char *why = "";
+    if (ks_board_bus_start(&clk, &why) != 0) halt(why);
+    snprintf(text, sizeof text, "%s on %s at %u Hz", model->name, ks_board_bus_name, KS_RATE_HZ);
+    say(text);
+    if (!ks_board_bus_open()) say("waiting for the host to open the channel");
+    while (!ks_board_bus_open()) {
+        ks_watchdog_kick();
+        sleep_until_interrupt_if_idle(periods);
     }
-    ks_systick_start(SYSTICK, &period);
-    for (uint32_t reported = 0;;) {
-        if (periods - reported < 100u) continue;
-        reported += 100u;
-        put("kinsync-stm32f405: periods ");
-        put_uint(reported);
-        put("\r\n");
+
+    ks_app_config cfg;
+    ks_app_config_default(&cfg, model, PERIOD_US);
+    if (KS_SILENT_PERIODS) cfg.silent_periods = (uint8_t)KS_SILENT_PERIODS;
+    if (KS_DEADLINE_PERCENT) cfg.tpdo_deadline_us = PERIOD_US / 100u * KS_DEADLINE_PERCENT;
+    cfg.clock = app_clock;
+    cfg.watchdog_test = watchdog_test;
+    const ks_can_tx tx = {ks_board_bus_send, 0};
+    ks_app_init(&app, &cfg, &tx, now_us());
+    say("bus open: configuring the drives");
+    uint32_t seen = periods, status_at = now_us() + 1000000u;
+    for (;;) {
+        ks_can_frame f;
+        while (ks_board_bus_recv(&f)) ks_app_on_frame(&app, &f, now_us());
+        uint32_t p = periods;
+        if (p != seen) {
+            ks_app_period(&app, now_us(), p - seen - 1u); /* more than one: the loop slept through some */
+            seen = p;
+        }
+        uint32_t now = now_us();
+        ks_app_poll(&app, now);
+        ks_board_bus_poll(now);
+        if ((int32_t)(now - status_at) >= 0) {
+            status_at += 1000000u;
+            ks_app_status_line(&app, text, sizeof text);
+            say(text);
+            ks_board_bus_status(text, sizeof text);
+            say(text);
+            snprintf(text, sizeof text, "stack %lu of %lu bytes used", (unsigned long)ks_stack_used(),
+                     (unsigned long)ks_stack_size());
+            say(text);
+        }
+        if (stall_requested) {
+            say("watchdog test: the loop stops here");
+            for (;;) {
+            }
+        }
+        ks_watchdog_kick();
+        sleep_until_interrupt_if_idle(seen);
     }
 }

@@ -20,4 +20,5 @@ SECTIONS
     .data : { _data_start = .; *(.data*) . = ALIGN(4); _data_end = .; } > SRAM AT > FLASH
     .bss (NOLOAD) : { _bss_start = .; *(.bss*) *(COMMON) . = ALIGN(4); _bss_end = .; } > SRAM
     .noinit (NOLOAD) : { *(.noinit*) } > SRAM  /* survives a reset: the fault record */
+    _stack_bottom = ALIGN(4);                   /* the stack may grow down to here */
 }

@@ -1,0 +1,55 @@
+#include "ks_serial.h"
+
+#define SR_ORE (1u << 3)
+#define SR_RXNE (1u << 5)
+#define SR_TXE (1u << 7)
+#define CR1_RXNEIE (1u << 5)
+#define CR1_TXEIE (1u << 7)
+
+void ks_serial_init(ks_serial *s, ks_usart_regs *u, uint32_t pclk_hz, uint32_t baud, void (*pend)(void *ctx), void *ctx)
+{
+    s->u = u;
+    s->pend = pend;
+    s->ctx = ctx;
+    ks_ring_init(&s->rx, s->rx_buf, 1u, KS_SERIAL_RING);
+    ks_ring_init(&s->tx, s->tx_buf, 1u, KS_SERIAL_RING);
+    s->rx_overruns = s->rx_dropped = 0;
+    ks_usart_init(u, pclk_hz, baud);
+    u->CR1 |= CR1_RXNEIE;
+}
+
+int ks_serial_room(const ks_serial *s, unsigned n) { return ks_ring_room(&s->tx, n); }
+
+int ks_serial_write(ks_serial *s, const void *p, unsigned n)
+{
+    if (ks_ring_put(&s->tx, p, n) != 0) return -1;
+    /* the interrupt clears TXEIE only with the ring empty, never between the put and this */
+    s->u->CR1 |= CR1_TXEIE;
+    if (s->pend) s->pend(s->ctx);
+    return 0;
+}
+
+int ks_serial_getc(ks_serial *s, uint8_t *c) { return ks_ring_take(&s->rx, c); }
+
+int ks_serial_isr(ks_serial *s)
+{
+    ks_usart_regs *u = s->u;
+    uint32_t sr = u->SR;
+    int moved = 0;
+    if (sr & (SR_RXNE | SR_ORE)) { /* reading DR clears both */
+        uint8_t c = (uint8_t)u->DR;
+        if (sr & SR_ORE) s->rx_overruns++;
+        if (ks_ring_put(&s->rx, &c, 1u) != 0) s->rx_dropped++;
+        moved = 1;
+    }
+    if ((u->CR1 & CR1_TXEIE) && (sr & SR_TXE)) {
+        uint8_t c;
+        if (ks_ring_take(&s->tx, &c)) {
+            u->DR = c;
+            moved = 1;
+        } else {
+            u->CR1 &= ~CR1_TXEIE;
+        }
+    }
+    return moved;
+}
