@@ -43,13 +43,15 @@ image_wait_line() {
 # image_reset: presses the board's reset (QEMU's system_reset) and waits for the boot line
 image_reset() {
   IMAGE_FROM=$(stat -c %s "$HIL_IMAGE_LOG") || hil_fail "cannot read $HIL_IMAGE_LOG"
-  # raw, no echo: a cooked tty echoes the monitor's prompt back into it as a command line; a
-  # first empty line ends whatever it gathered before
-  stty -F "$HIL_IMAGE_MONITOR" raw -echo || hil_fail "cannot set up $HIL_IMAGE_MONITOR"
+  # the guest set the monitor's tty up and reads its answers into image/monitor.log (guest.sh);
+  # a first empty line ends whatever the monitor gathered before
+  local answers=${HIL_IMAGE_LOG%/*}/monitor.log
   printf '\r' >"$HIL_IMAGE_MONITOR"
   sleep 0.2
   printf 'system_reset\r' >"$HIL_IMAGE_MONITOR"
-  hil_check "the image rebooted" image_wait_line ': boot \(' 10
+  image_wait_line ': boot \(' 10 ||
+    hil_fail "the image did not reboot on system_reset (its monitor said: $(tr -cd '[:print:]' <"$answers" | tail -c 200))"
+  echo "ok: the image rebooted"
   hil_result image_boot "$(image_lines | grep -a ': boot (' | head -n 1)"
 }
 
@@ -83,7 +85,7 @@ rig_fw_up() {
 }
 
 # The frames each way (cangw's counters) and no posix firmware process show the image was the
-# firmware on the bus; its lines go to $OUT/image.log.
+# firmware on the bus; its lines go to $OUT/image.log; then the board is reset.
 # frames cangw moved from interface $1 to $2
 gateway_handled() { cangw -L 2>/dev/null | sed -n "s/.* -s $1 -d $2 .*# \([0-9]*\) handled.*/\1/p"; }
 
@@ -97,4 +99,8 @@ rig_fw_down() {
   image_lines >"$OUT/image.log"
   hil_result image_status "$(grep -a ': state ' "$OUT/image.log" | tail -n 1)"
   hil_result image_line "$(grep -a ': slcan ' "$OUT/image.log" | tail -n 1)"
+  hil_result image_stack "$(grep -a ': stack ' "$OUT/image.log" | tail -n 1)"
+  # nobody reads its line now: a reset leaves the image waiting, silent, for the next scenario
+  # (a USART write that nobody takes stops QEMU's CPU, and with it the next reset)
+  printf 'system_reset\r' >"$HIL_IMAGE_MONITOR"
 }

@@ -2,7 +2,7 @@
 STM32F4_TESTS := $(BUILD)/san/tests/stm32f4/test_bxcan_timing $(BUILD)/san/tests/stm32f4/test_ring \
                  $(BUILD)/san/tests/stm32f4/test_bxcan $(BUILD)/san/tests/stm32f4/test_usart \
                  $(BUILD)/san/tests/stm32f4/test_rcc $(BUILD)/san/tests/stm32f4/test_systick \
-                 $(BUILD)/san/tests/stm32f4/test_slcan_serial
+                 $(BUILD)/san/tests/stm32f4/test_slcan_serial $(BUILD)/san/tests/stm32f4/test_usclock
 $(STM32F4_TESTS): $(BUILD)/san/tests/stm32f4/%: $(BUILD)/san/tests/stm32f4/%.o $(call objs,san,$(STM32F4_SRC) $(SLCAN_SRC))
 	$(CC) -fsanitize=address,undefined -o $@ $^ -lcmocka
 

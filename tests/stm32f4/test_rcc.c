@@ -39,12 +39,13 @@ static ks_clocks run(model *m, uint32_t hse_hz, int hse, int pll, int sw)
     return ks_rcc_clock_init(&m->r, &m->acr, hse_hz, &w);
 }
 
-static void assert_clocks(ks_clocks c, ks_clock_source source, uint32_t sys, uint32_t apb1, uint32_t apb2)
+static void assert_clocks(ks_clocks c, ks_clock_source source, uint32_t sys, uint32_t apb1, uint32_t apb2, uint32_t tim)
 {
     assert_int_equal(c.source, source);
     assert_int_equal(c.sysclk_hz, sys);
     assert_int_equal(c.apb1_hz, apb1);
     assert_int_equal(c.apb2_hz, apb2);
+    assert_int_equal(c.apb1_timer_hz, tim); /* RM0090 6.2: x2 when the APB1 prescaler is not 1 */
 }
 
 static void test_register_layout(void **state)
@@ -61,7 +62,7 @@ static void test_pll_from_an_8_mhz_crystal(void **state)
 {
     (void)state;
     static model m;
-    assert_clocks(run(&m, 8000000u, 1, 1, 1), KS_CLOCK_PLL_HSE, 168000000u, 42000000u, 84000000u);
+    assert_clocks(run(&m, 8000000u, 1, 1, 1), KS_CLOCK_PLL_HSE, 168000000u, 42000000u, 84000000u, 84000000u);
     /* PLLM 8, PLLN 336, PLLP /2 (00), PLLSRC HSE, PLLQ 7 */
     assert_int_equal(m.r.PLLCFGR, 0x07405408u);
     /* PPRE2 /2 (100), PPRE1 /4 (101), HPRE /1, SW PLL, SWS PLL (set by the model) */
@@ -83,7 +84,7 @@ static void test_dead_crystal_falls_back_to_hsi_pll(void **state)
 {
     (void)state;
     static model m;
-    assert_clocks(run(&m, 8000000u, 0, 1, 1), KS_CLOCK_PLL_HSI, 168000000u, 42000000u, 84000000u);
+    assert_clocks(run(&m, 8000000u, 0, 1, 1), KS_CLOCK_PLL_HSI, 168000000u, 42000000u, 84000000u, 84000000u);
     assert_int_equal(m.r.PLLCFGR, 0x07005410u); /* PLLM 16, PLLSRC HSI */
     assert_int_equal(m.r.CR & (1u << 16), 0);   /* HSE switched off again */
     /* no crystal configured, or one the PLL cannot divide to 1 MHz: HSI, HSE never touched */
@@ -98,12 +99,12 @@ static void test_nothing_ready_is_hsi_alone(void **state)
 {
     (void)state;
     static model m;
-    assert_clocks(run(&m, 8000000u, 0, 0, 0), KS_CLOCK_HSI, 16000000u, 16000000u, 16000000u);
+    assert_clocks(run(&m, 8000000u, 0, 0, 0), KS_CLOCK_HSI, 16000000u, 16000000u, 16000000u, 16000000u);
     assert_int_equal(m.r.CR & ((1u << 16) | (1u << 24)), 0); /* HSE and PLL off */
     assert_int_equal(m.r.CFGR, 0);                          /* still on HSI, no prescalers */
     assert_int_equal(m.acr, 0);                             /* wait states untouched */
     /* a PLL that locks but a switch that never shows: back on HSI */
-    assert_clocks(run(&m, 8000000u, 1, 1, 0), KS_CLOCK_HSI, 16000000u, 16000000u, 16000000u);
+    assert_clocks(run(&m, 8000000u, 1, 1, 0), KS_CLOCK_HSI, 16000000u, 16000000u, 16000000u, 16000000u);
     assert_int_equal(m.r.CFGR, 0);
 }
 
@@ -113,7 +114,7 @@ static void test_an_rcc_reading_zero_is_an_emulator(void **state)
     static model m;
     memset(&m, 0, sizeof m); /* CR 0: HSI neither on nor ready, which a running chip cannot be */
     ks_rcc_wait w = {settle, &m};
-    assert_clocks(ks_rcc_clock_init(&m.r, &m.acr, 8000000u, &w), KS_CLOCK_NO_RCC, 168000000u, 42000000u, 84000000u);
+    assert_clocks(ks_rcc_clock_init(&m.r, &m.acr, 8000000u, &w), KS_CLOCK_NO_RCC, 168000000u, 42000000u, 84000000u, 1000000000u);
     assert_int_equal(m.r.CR, 0); /* nothing switched on */
     assert_int_equal(m.r.CFGR, 0);
 }

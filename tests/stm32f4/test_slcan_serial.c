@@ -109,10 +109,15 @@ static void test_slcand_opens_then_frames_go_out(void **state)
     assert_int_equal(ks_serial_isr(&line), 0); /* nothing left to move */
     assert_false(u.CR1 & CR1_TXEIE); /* the ring ran empty: no more TXE interrupts */
     assert_int_equal(s.tx_frames, 2u);
+    assert_int_equal(ks_slcan_serial_text(&s, "open", 4), 0);
     host_sends("C\r");
     assert_int_equal(ks_slcan_serial_recv(&s, &f), 0);
     assert_false(s.open);
     assert_int_equal(ks_slcan_serial_send(&s, &rpdo), -1);
+    assert_int_equal(ks_slcan_serial_text(&s, "closed", 6), -1); /* closed by the host: silent */
+    host_sends("O\r");
+    assert_int_equal(ks_slcan_serial_recv(&s, &f), 0);
+    assert_int_equal(ks_slcan_serial_text(&s, "again", 5), 0);
 }
 
 static void test_host_frame_opens_and_arrives(void **state)

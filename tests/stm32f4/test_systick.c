@@ -1,8 +1,7 @@
 /* The SysTick period and clock (firmware/port/stm32f4/ks_systick.c): every rate kinsync-fw accepts,
  * at the board's 168 MHz and HSI's 16 MHz, with and without a 1 ms sub-tick limit, split exactly
  * into the fewest sub-ticks a brute-force search finds; hand-worked values; the start sequence; one
- * period per subticks interrupts; the microsecond clock against a counter model, cycle by cycle
- * around reloads, including a reload whose interrupt is still pending. */
+ * period per subticks interrupts. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -22,7 +21,6 @@ static void test_hand_worked(void **state)
     assert_int_equal(ks_systick_plan(&t, 168000000u, 10000u, NO_LIMIT), 0); /* 100 Hz: 1 680 000 cycles, one interrupt */
     assert_int_equal(t.reload, 1679999u);
     assert_int_equal(t.subticks, 1u);
-    assert_int_equal(t.mhz, 168u);
     assert_int_equal(ks_systick_plan(&t, 168000000u, 10000u, 1000u), 0); /* ten of 1 ms */
     assert_int_equal(t.reload, 167999u);
     assert_int_equal(t.subticks, 10u);
@@ -79,73 +77,12 @@ static void test_start_and_periods(void **state)
     assert_int_equal(periods, 3); /* 36 interrupts of 1/12 s */
 }
 
-/* A SysTick counting CPU cycles: after c cycles from the start the counter reads reload - (c mod
- * (reload + 1)) and c / (reload + 1) interrupts are due; the model takes them all, or all but the
- * last (left pending, PENDSTSET set). The clock must read c / mhz microseconds. */
-static uint32_t clock_at(ks_systick *t, ks_systick_regs *s, uint32_t *icsr, uint64_t c, int leave_pending)
-{
-    uint64_t span = t->reload + 1u, due = c / span;
-    if (leave_pending && due == 0) leave_pending = 0;
-    while (t->ticks < due - (uint64_t)leave_pending) ks_systick_isr(t);
-    s->CVR = (uint32_t)(t->reload - c % span);
-    *icsr = leave_pending ? KS_SYSTICK_ICSR_PENDSTSET : 0u;
-    return ks_systick_now_us(t, s, icsr);
-}
-
-static void test_clock(void **state)
-{
-    (void)state;
-    /* 100 Hz in 1 ms sub-ticks at both clocks; 1 Hz in twelve sub-ticks of 83 333 1/3 us */
-    static const struct {
-        uint32_t hz, period_us, max_us, ticks;
-    } cases[] = {{168000000u, 10000u, 1000u, 3000u}, {16000000u, 10000u, 1000u, 3000u}, {168000000u, 1000000u, NO_LIMIT, 36u}};
-    for (unsigned k = 0; k < 3; k++) {
-        ks_systick t;
-        assert_int_equal(ks_systick_plan(&t, cases[k].hz, cases[k].period_us, cases[k].max_us), 0);
-        ks_systick_regs s = {0};
-        uint32_t icsr = 0;
-        uint64_t span = t.reload + 1u, mhz = cases[k].hz / 1000000u;
-        for (uint64_t tick = 0; tick < cases[k].ticks; tick++) { /* the cycles on both sides of every reload */
-            const ks_systick before_reload = t;
-            for (uint64_t d = 0; d < 3; d++) {
-                uint64_t c = tick * span + span - 1u + d; /* the last cycle, the reload, the first after */
-                if (d > 0) { /* the interrupt of this reload still pending */
-                    ks_systick pending = before_reload;
-                    assert_int_equal(clock_at(&pending, &s, &icsr, c, 1), (uint32_t)(c / mhz));
-                }
-                assert_int_equal(clock_at(&t, &s, &icsr, c, 0), (uint32_t)(c / mhz));
-            }
-        }
-        for (uint64_t c = cases[k].ticks * span; c < cases[k].ticks * span + span; c += 997) /* inside a sub-tick */
-            assert_int_equal(clock_at(&t, &s, &icsr, c, 0), (uint32_t)(c / mhz));
-    }
-}
-
-/* 2^32 us (71 minutes) and beyond: the clock wraps as a uint32_t, no jump */
-static void test_clock_wraps(void **state)
-{
-    (void)state;
-    ks_systick t;
-    assert_int_equal(ks_systick_plan(&t, 168000000u, 40000u, 1000u), 0);
-    ks_systick_regs s = {0};
-    uint32_t icsr = 0;
-    t.ticks = 0xFFFFFFF0u; /* the count wraps too: only its change matters */
-    t.base_us = 0xFFFFFF00u;
-    s.CVR = t.reload; /* just reloaded */
-    uint32_t before = ks_systick_now_us(&t, &s, &icsr);
-    for (int i = 0; i < 40; i++) ks_systick_isr(&t);
-    s.CVR = t.reload;
-    assert_int_equal((uint32_t)(ks_systick_now_us(&t, &s, &icsr) - before), 40000u);
-}
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_hand_worked),
         cmocka_unit_test(test_every_rate_splits_exactly),
         cmocka_unit_test(test_start_and_periods),
-        cmocka_unit_test(test_clock),
-        cmocka_unit_test(test_clock_wraps),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -38,6 +38,12 @@ setup() {
   # every real-time rig process, or a busy guest delays the drives' SYNC by milliseconds
   local pid
   for pid in $(pgrep ksoftirqd); do chrt -f -p 70 "$pid" || return 1; done
+  # the MCU image's QEMU monitor (tools/hil/image.py): raw, without echo, and read for the whole
+  # boot into its log, so no scenario meets an echo loop or a tty full of unread answers
+  if [ -n "${HIL_IMAGE_MONITOR:-}" ]; then
+    stty -F "$HIL_IMAGE_MONITOR" raw -echo || return 1
+    cat "$HIL_IMAGE_MONITOR" >"${HIL_IMAGE_LOG%/*}/monitor.log" 2>&1 &
+  fi
   ip route show dev lo
 }
 if ! setup >"$setup_log" 2>&1; then

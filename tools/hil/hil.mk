@@ -10,9 +10,9 @@
 # reach, silent_drive, malformed: issue 3's scenarios (a), (b), (c) on dual_arm_13 (tests/hil/rig_common.sh)
 # lcm_TASK: issue 4's LCM scenarios, task generator -> gateway -> firmware (tests/hil/lcm_common.sh)
 # image_*: the MCU image (QEMU build) as the firmware (tests/hil/image_common.sh): the rig runs it
-# with --image. image_carry is not in the list yet: its tracking error spikes in some runs
-# (docs/rig.md); make hil-image_carry runs it.
-HIL_OWN := smoke reach silent_drive malformed lcm_carry lcm_pliers lcm_rudder lcm_wrench image_watchdog
+# with --image
+HIL_OWN := smoke reach silent_drive malformed lcm_carry lcm_pliers lcm_rudder lcm_wrench image_carry \
+            image_watchdog
 HIL_SCENARIOS := $(HIL_OWN) $(filter-out $(HIL_OWN),$(HIL_SCENARIOS))
 HIL_DEPS += $(JOINTSIM) $(FW_POSIX) $(LINKSEND) $(BUSCHECK) $(GATEWAY) $(TASKGEN) $(LCMTYPES_PY) $(FW_QEMU_IMAGE).elf
 HIL_RUN := tools/hil/run --image $(FW_QEMU_IMAGE).elf

@@ -24,11 +24,16 @@ static int wait_for(volatile uint32_t *reg, uint32_t mask, uint32_t want, const 
     return ks_wait_bits(reg, mask, want, WAIT_LOOPS, w ? w->settle : 0, w ? w->ctx : 0);
 }
 
+/* QEMU 7.2's STM32 timers count at their fixed "clock-frequency", 1 GHz, whatever the RCC says */
+#define QEMU_TIMER_HZ 1000000000u
+
 ks_clocks ks_rcc_clock_init(ks_rcc_regs *rcc, volatile uint32_t *flash_acr, uint32_t hse_hz, const ks_rcc_wait *w)
 {
-    ks_clocks hsi = {KS_CLOCK_HSI, HSI_HZ, HSI_HZ, HSI_HZ}, pll = {KS_CLOCK_PLL_HSI, 168000000u, 42000000u, 84000000u};
+    ks_clocks hsi = {KS_CLOCK_HSI, HSI_HZ, HSI_HZ, HSI_HZ, HSI_HZ},
+              pll = {KS_CLOCK_PLL_HSI, 168000000u, 42000000u, 84000000u, 84000000u};
     if ((rcc->CR & (CR_HSION | CR_HSIRDY)) == 0) { /* the chip runs on HSI after reset: no RCC here */
         pll.source = KS_CLOCK_NO_RCC;
+        pll.apb1_timer_hz = QEMU_TIMER_HZ;
         return pll;
     }
     uint32_t pllm = HSI_HZ / 1000000u, src = 0;

@@ -28,6 +28,7 @@ typedef enum { KS_CLOCK_PLL_HSE, KS_CLOCK_PLL_HSI, KS_CLOCK_HSI, KS_CLOCK_NO_RCC
 typedef struct {
     ks_clock_source source;
     uint32_t sysclk_hz, apb1_hz, apb2_hz; /* AHB runs at SYSCLK */
+    uint32_t apb1_timer_hz;               /* TIM2..7, 12..14: APB1, twice that when APB1 is divided */
 } ks_clocks;
 
 /* What the controller waits on, for a register model's step (NULL on hardware). */
@@ -39,7 +40,8 @@ typedef struct {
 /* Sets the flash wait states and the clock tree: PLL to 168 MHz (VCO input 1 MHz, x336, /2; 48 MHz
  * for USB with /7), APB1 /4 = 42 MHz, APB2 /2 = 84 MHz. hse_hz is the crystal (a whole number of MHz,
  * 4..26), 0 for none. Each oscillator gets a bounded wait; what does not start is switched off and
- * the next choice taken. Returns the clocks reached. */
+ * the next choice taken. Returns the clocks reached. An RCC that reads all zero (QEMU 7.2 models
+ * none) is reported as KS_CLOCK_NO_RCC at the PLL's values, with the timers at QEMU's 1 GHz. */
 ks_clocks ks_rcc_clock_init(ks_rcc_regs *rcc, volatile uint32_t *flash_acr, uint32_t hse_hz, const ks_rcc_wait *w);
 
 const char *ks_clock_source_name(ks_clock_source s);

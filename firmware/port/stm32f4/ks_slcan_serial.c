@@ -20,7 +20,7 @@ int ks_slcan_serial_send(ks_slcan_serial *s, const ks_can_frame *f)
 
 int ks_slcan_serial_text(ks_slcan_serial *s, const char *text, unsigned n)
 {
-    if (!ks_serial_room(s->line, n + 1u)) return -1;
+    if (s->silent || !ks_serial_room(s->line, n + 1u)) return -1;
     ks_serial_write(s->line, text, n);
     return ks_serial_write(s->line, "\r", 1u); /* not "\r\n": slcan would take "\nt..." for a bad frame */
 }
@@ -32,8 +32,14 @@ static void answer(ks_slcan_serial *s, const char *text, unsigned n) { ks_serial
 static void command(ks_slcan_serial *s, const char *cmd)
 {
     switch (cmd[0]) {
-    case 'O': s->open = true; break;
-    case 'C': s->open = false; break;
+    case 'O':
+        s->open = true;
+        s->silent = false;
+        break;
+    case 'C':
+        s->silent = s->open;
+        s->open = false;
+        break;
     case 'S': break;
     case 'V': answer(s, "V0101", 5u); break;
     case 'v': answer(s, "v0101", 5u); break;
@@ -55,6 +61,7 @@ int ks_slcan_serial_recv(ks_slcan_serial *s, ks_can_frame *f)
         if (e == KS_SLCAN_COMMAND) command(s, cmd);
         if (e == KS_SLCAN_FRAME) {
             s->open = true; /* the host sends frames: its side is up */
+            s->silent = false;
             return 1;
         }
     }

@@ -15,7 +15,7 @@ int ks_systick_plan(ks_systick *t, uint32_t cpu_hz, uint32_t period_us, uint32_t
     cycles /= 1000000u;
     for (uint64_t k = (cycles + longest - 1u) / longest; k <= KS_SYSTICK_MAX_SUBTICKS; k++) {
         if (cycles % k != 0) continue;
-        *t = (ks_systick){.reload = (uint32_t)(cycles / k - 1u), .subticks = (uint32_t)k, .mhz = cpu_hz / 1000000u};
+        *t = (ks_systick){.reload = (uint32_t)(cycles / k - 1u), .subticks = (uint32_t)k};
         return 0;
     }
     return -1;
@@ -31,27 +31,8 @@ void ks_systick_start(ks_systick_regs *s, const ks_systick *t)
 
 int ks_systick_isr(ks_systick *t)
 {
-    uint32_t frac = t->frac + t->reload + 1u;
-    t->base_us = t->base_us + frac / t->mhz;
-    t->frac = frac % t->mhz;
-    t->ticks = t->ticks + 1u; /* last: a reader that saw the old count retries */
     if (++t->count < t->subticks) return 0;
     t->count = 0;
     return 1;
 }
 
-uint32_t ks_systick_now_us(const ks_systick *t, const ks_systick_regs *s, const volatile uint32_t *icsr)
-{
-    uint32_t n, us, frac, cvr, pending;
-    do {
-        n = t->ticks;
-        us = t->base_us;
-        frac = t->frac;
-        cvr = s->CVR;
-        pending = *icsr & KS_SYSTICK_ICSR_PENDSTSET;
-    } while (n != t->ticks);
-    uint32_t cycles = frac + (t->reload - cvr);
-    /* reloaded, interrupt not yet taken: a counter near the top was read after the reload */
-    if (pending && cvr > t->reload / 2u) cycles += t->reload + 1u;
-    return us + cycles / t->mhz;
-}

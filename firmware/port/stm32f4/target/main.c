@@ -1,13 +1,15 @@
 /* kinsync-stm32f405: the firmware/app control loop on the MCU. Clock tree, console banner (reset
- * cause, clock, bus, robot, rate), the period and microsecond clock from SysTick (1 ms sub-ticks wake
- * the loop for its deadlines), the bus from board.h, then the same calls as the posix port: frames
- * to ks_app_on_frame, ks_app_period at each period start, ks_app_poll; a status line each second. */
+ * cause, clock, bus, robot, rate), the period from SysTick (1 ms sub-ticks wake the loop for its
+ * deadlines), the microsecond clock from TIM2, the bus from board.h, then the same calls as the
+ * posix port: frames to ks_app_on_frame, ks_app_period at each period start, ks_app_poll; a
+ * status line each second; the watchdogs kicked every pass. */
 #include <stdio.h>
 
 #include "board.h"
 #include "ks_app.h"
 #include "ks_robots.h"
 #include "ks_systick.h"
+#include "ks_usclock.h"
 #include "fault.h"
 #include "stack.h"
 #include "watchdog.h"
@@ -30,7 +32,7 @@
 
 #define FLASH_ACR ((volatile uint32_t *)0x40023C00u)
 #define SYSTICK ((ks_systick_regs *)0xE000E010u)
-#define SCB_ICSR ((volatile uint32_t *)0xE000ED04u)
+#define TIM2 ((ks_tim_regs *)0x40000000u)
 #define PERIOD_US (1000000u / KS_RATE_HZ)
 #define SUBTICK_US 1000u
 
@@ -51,7 +53,7 @@ void ks_systick_tick(const uint32_t *frame)
 static volatile int stall_requested; /* KS_LINK_CMD_WATCHDOG_TEST */
 static void watchdog_test(void) { stall_requested = 1; }
 
-static uint32_t now_us(void) { return ks_systick_now_us(&tick, SYSTICK, SCB_ICSR); }
+static uint32_t now_us(void) { return ks_usclock_now(TIM2); }
 
 static uint32_t app_clock(void *ctx)
 {
@@ -100,6 +102,8 @@ int main(void)
     const ks_model *model = ks_robot_find(KS_ROBOT);
     if (!model) halt("no robot " KS_ROBOT " built in");
     if (ks_systick_plan(&tick, clk.sysclk_hz, PERIOD_US, SUBTICK_US) != 0) halt("no SysTick period for this clock");
+    KS_RCC->APB1ENR |= 1u << 0; /* TIM2 */
+    if (ks_usclock_start(TIM2, clk.apb1_timer_hz) != 0) halt("no microsecond clock from this timer clock");
     ks_systick_start(SYSTICK, &tick);
     ks_watchdog_start(PERIOD_US / tick.subticks);
     const char *why = "";
