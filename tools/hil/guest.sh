@@ -24,6 +24,7 @@ exec </dev/null
 # --- once per boot: CAN modules, the LCM multicast route on lo -------------
 setup_log=$out/guest-setup.log
 setup() {
+  command -v pgrep >/dev/null || { echo "no pgrep (package procps; make deps installs it)"; return 1; }
   modprobe -a vcan can-raw slcan can-gw || return 1
   ip link set lo multicast on || return 1
   ip route add 224.0.0.0/4 dev lo || return 1
