@@ -7,6 +7,7 @@ MEMORY
 {
     FLASH (rx)  : ORIGIN = 0x08000000, LENGTH = 1024K
     SRAM  (rwx) : ORIGIN = 0x20000000, LENGTH = 128K
+    CCM   (rw)  : ORIGIN = 0x10000000, LENGTH = 64K  /* core-coupled: no DMA; nothing placed here yet */
 }
 
 _stack_top = ORIGIN(SRAM) + LENGTH(SRAM);
