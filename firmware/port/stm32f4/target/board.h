@@ -8,6 +8,7 @@
 
 #include "ks_can.h"
 #include "ks_rcc.h"
+#include "ks_serial.h"
 
 #define KS_NVIC_ISER ((volatile uint32_t *)0xE000E100u)
 #define KS_NVIC_ISPR ((volatile uint32_t *)0xE000E200u)
@@ -17,8 +18,8 @@
 static inline void ks_nvic_enable(unsigned irq) { KS_NVIC_ISER[irq / 32u] = 1u << (irq % 32u); }
 static inline void ks_nvic_pend(unsigned irq) { KS_NVIC_ISPR[irq / 32u] = 1u << (irq % 32u); }
 
-/* USART1 on PA9 (TX) and PA10 (RX), AF7. */
-void ks_board_usart1_pins(void);
+/* USART1 on PA9 (TX) and PA10 (RX), AF7, 8N1 at baud, driven by its interrupt (board.c). */
+ks_serial *ks_board_usart1_start(const ks_clocks *clk, uint32_t baud);
 
 extern const char ks_board_bus_name[];
 

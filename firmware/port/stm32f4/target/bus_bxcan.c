@@ -11,26 +11,13 @@
 #define GPIOB_AFRH (*(volatile uint32_t *)0x40020424u)
 #define CAN1_TX_IRQ 19u
 #define CAN1_RX0_IRQ 20u
-#define USART1_IRQ 37u
 #define BITRATE 1000000u
 
-static ks_serial console;
+static ks_serial *console;
 static ks_bxcan can;
 
 const char ks_board_bus_name[] = "bxCAN1 at 1 Mbit/s (PB8 RX, PB9 TX)";
 
-void ks_usart1_handler(void);
-void ks_usart1_handler(void)
-{
-    while (ks_serial_isr(&console)) {
-    }
-}
-
-static void pend_usart1(void *ctx)
-{
-    (void)ctx;
-    ks_nvic_pend(USART1_IRQ);
-}
 void ks_can1_tx_handler(void);
 void ks_can1_tx_handler(void) { ks_bxcan_tx_isr(&can); }
 void ks_can1_rx0_handler(void);
@@ -44,16 +31,14 @@ static void pend_tx(void *ctx)
 
 void ks_board_console_start(const ks_clocks *clk)
 {
-    ks_board_usart1_pins();
-    ks_serial_init(&console, KS_USART1, clk->apb2_hz, 115200u, pend_usart1, 0);
-    ks_nvic_enable(USART1_IRQ);
+    console = ks_board_usart1_start(clk, 115200u);
 }
 
 void ks_board_console(const char *text, unsigned n)
 {
-    if (!ks_serial_room(&console, n + 2u)) return;
-    ks_serial_write(&console, text, n);
-    ks_serial_write(&console, "\r\n", 2u);
+    if (!ks_serial_room(console, n + 2u)) return;
+    ks_serial_write(console, text, n);
+    ks_serial_write(console, "\r\n", 2u);
 }
 
 int ks_board_bus_start(const ks_clocks *clk, const char **why)

@@ -6,33 +6,17 @@
 #include "ks_serial.h"
 #include "ks_slcan_serial.h"
 
-#define USART1_IRQ 37u
 #define LINE_BAUD 3000000u /* QEMU does not pace the line; on a board this would carry the traffic */
 
-static ks_serial line;
+static ks_serial *line;
 static ks_slcan_serial slcan;
 
 const char ks_board_bus_name[] = "SLCAN on USART1";
 
-void ks_usart1_handler(void);
-void ks_usart1_handler(void)
-{
-    while (ks_serial_isr(&line)) {
-    }
-}
-
-static void pend_usart1(void *ctx)
-{
-    (void)ctx;
-    ks_nvic_pend(USART1_IRQ);
-}
-
 void ks_board_console_start(const ks_clocks *clk)
 {
-    ks_board_usart1_pins();
-    ks_serial_init(&line, KS_USART1, clk->apb2_hz, LINE_BAUD, pend_usart1, 0);
-    ks_slcan_serial_init(&slcan, &line);
-    ks_nvic_enable(USART1_IRQ);
+    line = ks_board_usart1_start(clk, LINE_BAUD);
+    ks_slcan_serial_init(&slcan, line);
 }
 
 void ks_board_console(const char *text, unsigned n) { ks_slcan_serial_text(&slcan, text, n); }
@@ -60,7 +44,7 @@ int ks_board_bus_send(void *ctx, const ks_can_frame *f)
 
 int ks_board_bus_recv(ks_can_frame *f) { return ks_slcan_serial_recv(&slcan, f); }
 
-int ks_board_bus_idle(void) { return ks_ring_count(&line.rx) == 0; }
+int ks_board_bus_idle(void) { return ks_ring_count(&line->rx) == 0; }
 
 void ks_board_bus_poll(uint32_t now_us) { (void)now_us; }
 
@@ -68,5 +52,5 @@ void ks_board_bus_status(char *buf, unsigned n)
 {
     snprintf(buf, n, "slcan tx %lu refused %lu rx %lu malformed %lu | line overruns %lu dropped %lu",
              (unsigned long)slcan.tx_frames, (unsigned long)slcan.tx_refused, (unsigned long)slcan.parse.frames,
-             (unsigned long)slcan.parse.malformed, (unsigned long)line.rx_overruns, (unsigned long)line.rx_dropped);
+             (unsigned long)slcan.parse.malformed, (unsigned long)line->rx_overruns, (unsigned long)line->rx_dropped);
 }
