@@ -6,6 +6,10 @@
 // minimum of host - fw over the samples of the last `window_us`. A firmware clock that jumps (a
 // reboot) is followed: a lower sample is taken at once (it can only be more accurate), and samples
 // that stay more than `jump_us` above the estimate for `confirm_us` restart the window from them.
+// A reboot steps the clock back by the firmware's uptime (boot and drive setup alone take over a
+// second), while a congested link only delays: on the STM32 image's SLCAN line, FW_STATUS arrived
+// 30-94 ms late for seconds, which the earlier 2 s window, 50 ms jump and 0.5 s confirmation took
+// for a new offset (every pose then looked 94 ms older, and the firmware held on stale targets).
 #pragma once
 
 #include <cstdint>
@@ -15,7 +19,7 @@ namespace ks::gw {
 
 class ClockMap {
 public:
-    explicit ClockMap(int64_t window_us = 2000000, int64_t jump_us = 50000, int64_t confirm_us = 500000);
+    explicit ClockMap(int64_t window_us = 5000000, int64_t jump_us = 500000, int64_t confirm_us = 2000000);
 
     // One sample: firmware time fw of a SYNC and the host time it arrived. Returns fw unwrapped
     // (continuous across 2^32 us wraps; it steps back when the firmware clock does).

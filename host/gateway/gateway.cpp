@@ -34,7 +34,8 @@ Gateway::Gateway(GatewayConfig cfg, GatewayIo io)
     : cfg_(std::move(cfg)), io_(std::move(io)), setup_frames_(task_setup_frames(checked(cfg_.task, cfg_.robot))),
       poses_(static_cast<int>(cfg_.task.task.frames.size()), cfg_.limits), status_period_(cfg_.robot->n_ees),
       joints_(cfg_.robot), ees_(cfg_.robot, cfg_.task.task.grasps),
-      frame_sent_at_(cfg_.task.task.frames.size(), -1), autostart_armed_(cfg_.autostart)
+      frame_sent_at_(cfg_.task.task.frames.size(), -1), frame_flow_since_(cfg_.task.task.frames.size(), -1),
+      autostart_armed_(cfg_.autostart)
 {
 }
 
@@ -58,7 +59,9 @@ void Gateway::on_object_poses(const void *data, int len, int64_t now)
         if (ks_link_enc_pose(f, &p) != 0) continue;  // checked by the forwarder
         for (const auto &part : f) send(part, now);
         n_.poses_sent++;
-        frame_sent_at_[p.frame_id] = now;
+        int64_t &last = frame_sent_at_[p.frame_id];
+        if (last < 0 || now - last > cfg_.flow_us) frame_flow_since_[p.frame_id] = now;
+        last = now;
     }
 }
 
@@ -93,8 +96,9 @@ void Gateway::autostart(int64_t now)
 {
     if (!autostart_armed_ || !have_status_ || status_.state != KS_LINK_STATE_READY || !upload_.confirmed()) return;
     for (const Grasp &g : cfg_.task.task.grasps) {
-        const int64_t at = frame_sent_at_[static_cast<size_t>(g.frame)];
-        if (at < 0 || now - at > cfg_.flow_us) return;
+        const auto fr = static_cast<size_t>(g.frame);
+        const int64_t at = frame_sent_at_[fr];
+        if (at < 0 || now - at > cfg_.flow_us || now - frame_flow_since_[fr] < cfg_.flow_settle_us) return;
     }
     if (n_.autostarts > 0 && now - autostart_at_ < cfg_.autostart_retry_us) return;
     ks_link_command c{KS_LINK_CMD_START, 0, 0, 0, 0.0f};

@@ -35,6 +35,7 @@ struct GatewayConfig {
     int64_t event_interval_us = 1000000; // at most one gateway FAULTS event per kind in this time
     int64_t autostart_retry_us = 1000000;
     int64_t flow_us = 200000;            // "poses flow": every EE's frame forwarded within this time
+    int64_t flow_settle_us = 1000000;    // ... and without a longer gap for this long (a starting camera stutters)
 };
 
 struct GatewayIo {
@@ -96,6 +97,7 @@ private:
     int64_t last_sync_ = 0;
     bool sync_since_status_ = false;
     std::vector<int64_t> frame_sent_at_;   // per object frame: host time of its last forwarded pose (-1 never)
+    std::vector<int64_t> frame_flow_since_;  // per object frame: first pose of its stream without a gap > flow_us
     bool autostart_armed_;
     int64_t autostart_at_ = 0;
     int64_t next_status_line_ = 0;

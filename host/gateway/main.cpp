@@ -2,7 +2,6 @@
 // socket and the LCM socket, a tick at least every 50 ms (1 ms while frames wait for the bus).
 #include <poll.h>
 #include <signal.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -15,6 +14,7 @@
 #include "gateway.hpp"
 #include "lcm_msg.hpp"
 #include "mcast_route.hpp"
+#include "mono_clock.hpp"
 #include "options.hpp"
 #include "task_file.hpp"
 
@@ -26,17 +26,11 @@ extern "C" {
 namespace {
 
 constexpr const char *kProg = "kinsync-gateway";
+constexpr int kLcmPerPass = 64;  // LCM messages handled per loop pass at most: CAN frames wait no longer
 constexpr const char *kLcmDefault = "udpm://239.255.76.67:7667?ttl=0";
 
 volatile sig_atomic_t stop_requested = 0;
 void on_signal(int) { stop_requested = 1; }
-
-int64_t mono_us()
-{
-    timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return static_cast<int64_t>(ts.tv_sec) * 1000000 + ts.tv_nsec / 1000;
-}
 
 // Exit statuses: 2 for what the command line asks for (options, the task file it names), 1 for what the
 // machine refuses (CAN, LCM, the bus failing later).
@@ -53,7 +47,7 @@ struct LcmInput {
 void on_lcm(const lcm::ReceiveBuffer *rb, const std::string &channel, LcmInput *in)
 {
     try {
-        in->gw->on_lcm(channel, rb->data, static_cast<int>(rb->data_size), mono_us());
+        in->gw->on_lcm(channel, rb->data, static_cast<int>(rb->data_size), ks::mono_us());
     } catch (const std::exception &e) {
         std::fprintf(stderr, "%s: %s message dropped: %s\n", kProg, channel.c_str(), e.what());
     }
@@ -145,14 +139,19 @@ int main(int argc, char **argv)
         }
         ks_can_frame f;
         int got;
-        while ((got = ks_socketcan_recv(&bus, &f)) == 1) gw->on_can(f, mono_us());
+        while ((got = ks_socketcan_recv(&bus, &f)) == 1) gw->on_can(f, ks::mono_us());
         if (got < 0) {
             std::fprintf(stderr, "%s: error: reading %s failed: %s (interface down?)\n", kProg, o.can.c_str(), std::strerror(errno));
             status = 1;
             break;
         }
-        if (r > 0 && (p[1].revents & POLLIN)) lcm.handleTimeout(0);
-        gw->tick(mono_us());
+        // every message waiting, not one per pass: the gateway's socket also gets its own ~300
+        // messages/s (multicast loopback), and one per pass let poses queue behind them (367 ms
+        // in the rig: the firmware held on a stale target)
+        if (r > 0 && (p[1].revents & POLLIN))
+            for (int i = 0; i < kLcmPerPass && lcm.handleTimeout(0) > 0; i++) {
+            }
+        gw->tick(ks::mono_us());
     }
     if (status == 0) std::fprintf(stderr, "%s: stopping\n%s\n", kProg, gw->status_line().c_str());
     ks_socketcan_close(&bus);

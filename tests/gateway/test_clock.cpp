@@ -20,7 +20,7 @@ using ks::gw::ClockMap;
 namespace {
 
 const int64_t kPeriod = 10000;    // 100 Hz
-const int64_t kWindow = 2000000;  // ClockMap's default window
+const int64_t kWindow = 5000000;  // ClockMap's default window
 
 // delay >= 50 us, exponential tail with mean 2 ms
 int64_t delay(ks_test_rng *g) { return 50 + static_cast<int64_t>(-2000.0 * std::log(1.0 - ks_test_uniform(g))); }
@@ -76,6 +76,27 @@ void test_stall_is_not_a_jump(void **)
     assert_int_equal(c.resets(), 0);
 }
 
+// A slow, congested link (the image's SLCAN line): every status late by 29 ms for 3 s, then by
+// 94 ms for 1.5 s, then on time again. Neither is a new offset nor a reboot.
+void test_congestion_is_not_a_jump(void **)
+{
+    ClockMap c;
+    const int64_t offset = 5000;
+    int64_t fw = 0;
+    for (int k = 0; k < 100; k++, fw += 100000) c.sample(static_cast<uint32_t>(fw), fw + offset + 18000);  // 10 Hz, 18 ms
+    for (int k = 0; k < 30; k++, fw += 100000) {
+        c.sample(static_cast<uint32_t>(fw), fw + offset + 18000 + 29000);
+        assert_int_equal(c.offset_us(), offset + 18000);
+    }
+    for (int k = 0; k < 15; k++, fw += 100000) {
+        c.sample(static_cast<uint32_t>(fw), fw + offset + 18000 + 94000);
+        assert_int_equal(c.offset_us(), offset + 18000);
+    }
+    for (int k = 0; k < 100; k++, fw += 100000) c.sample(static_cast<uint32_t>(fw), fw + offset + 20000);
+    assert_int_equal(c.offset_us(), offset + 20000);  // the 18 ms samples left the window
+    assert_int_equal(c.resets(), 0);
+}
+
 void test_reboot(void **)
 {
     ClockMap c;
@@ -85,11 +106,11 @@ void test_reboot(void **)
     // the firmware restarts: its clock begins again at 0 (offset grows by 40 s)
     const int64_t reboot = host, offset2 = reboot;
     int k = 0;
-    for (; host - reboot < 490000; k++, host += kPeriod) {
+    for (; host - reboot < 1990000; k++, host += kPeriod) {
         c.sample(static_cast<uint32_t>(host - offset2), host + 300 + (k % 3) * 100);
         assert_int_equal(c.offset_us(), offset + 200);  // not yet confirmed
     }
-    for (; host - reboot < 600000; k++, host += kPeriod) c.sample(static_cast<uint32_t>(host - offset2), host + 300 + (k % 3) * 100);
+    for (; host - reboot < 2100000; k++, host += kPeriod) c.sample(static_cast<uint32_t>(host - offset2), host + 300 + (k % 3) * 100);
     assert_int_equal(c.resets(), 1);
     assert_int_equal(c.offset_us(), offset2 + 300);
     // a clock that jumps ahead (offset shrinks) is followed at once: a lower sample is always better
@@ -146,6 +167,7 @@ int main()
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_min_over_window),    cmocka_unit_test(test_wrap),  cmocka_unit_test(test_stall_is_not_a_jump),
+        cmocka_unit_test(test_congestion_is_not_a_jump),
         cmocka_unit_test(test_reboot),             cmocka_unit_test(test_drift), cmocka_unit_test(test_gateway_uses_sync_arrival),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);

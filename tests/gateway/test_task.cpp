@@ -193,18 +193,34 @@ void test_autostart(void **)
               T0 + 20000);
     g.tick(T0 + 300000);  // frame 1's pose is 295 ms old: not flowing
     assert_int_equal(starts(cap), 0);
-    both_frames(g, 3, T0 + 310000);
-    g.tick(T0 + 311000);
+    // both frames at 30 Hz from 310 ms, with a 250 ms gap at 600 ms: the stream counts from 850 ms
+    int32_t seq = 3;
+    int64_t t = T0 + 310000;
+    for (; t < T0 + 600000; t += 33000) both_frames(g, seq++, t);
+    for (t += 250000; t < T0 + 1849000; t += 33000) {
+        both_frames(g, seq++, t);
+        g.tick(t);
+        assert_int_equal(starts(cap), 0);  // flowing, but not yet for 1 s since the gap
+    }
+    both_frames(g, seq++, t);  // 1.001 s after the gap
+    g.tick(t);
     assert_int_equal(starts(cap), 1);
-    g.tick(T0 + 320000);
-    assert_int_equal(starts(cap), 1);
-    both_frames(g, 4, T0 + 1312000);  // still READY after 1 s (start refused): once more
-    g.tick(T0 + 1312000);
+    const int64_t first = t;
+    for (t += 33000; t < first + 1000000; t += 33000) {
+        both_frames(g, seq++, t);
+        g.tick(t);
+        assert_int_equal(starts(cap), 1);
+    }
+    t = first + 1001000;  // still READY after 1 s (start refused): once more
+    both_frames(g, seq++, t);
+    g.tick(t);
     assert_int_equal(starts(cap), 2);
-    g.on_can(gwt::status_frame(KS_LINK_STATE_RUN, true, 1320000), T0 + 1320000);
+    g.on_can(gwt::status_frame(KS_LINK_STATE_RUN, true, static_cast<uint32_t>(t + 8000 - T0)), t + 8000);
     g.on_can(gwt::status_frame(KS_LINK_STATE_READY, true, 5000000), T0 + 5000000);  // stopped by someone
-    both_frames(g, 5, T0 + 5001000);
-    g.tick(T0 + 5001000);
+    for (t = T0 + 5001000; t < T0 + 7000000; t += 33000) {
+        both_frames(g, seq++, t);
+        g.tick(t);
+    }
     assert_int_equal(starts(cap), 2);  // disarmed once the firmware ran
     assert_int_equal(g.counters().autostarts, 2);
 
@@ -214,8 +230,10 @@ void test_autostart(void **)
     g2.on_can(gwt::status_frame(KS_LINK_STATE_READY, false, 0), T0);
     g2.on_can(gwt::status_frame(KS_LINK_STATE_READY, true, 10000), T0 + 10000);
     gwt::feed(g2, "COMMAND", gwt::command_msg(KS_LINK_CMD_SET_MODE, 1, 1), T0 + 11000);
-    both_frames(g2, 1, T0 + 12000);
-    g2.tick(T0 + 13000);
+    for (int64_t t2 = T0 + 12000, i = 1; t2 < T0 + 1500000; t2 += 33000, i++) {  // flowing for 1.5 s
+        both_frames(g2, static_cast<int32_t>(i), t2);
+        g2.tick(t2);
+    }
     assert_int_equal(starts(cap2), 0);
 }
 
