@@ -18,6 +18,7 @@ void ks_app_config_default(ks_app_config *c, const ks_model *model, uint32_t per
     c->tpdo_deadline_us = period_us * 6u / 10u;
     c->silent_periods = 3;
     c->targets.timeout_us = 200000u;
+    c->stale_resume_periods = 3;
     c->targets.max_speed = 1.0f;
     c->targets.max_rate = 3.0f;
     c->co.period_us = period_us;
@@ -116,6 +117,23 @@ static void run_step(ks_app *a)
     for (int j = 0; j < m->n_joints; j++) a->hold[j] = ks_to_counts(cmd[j], m->joints[j].type == KS_JOINT_PRISMATIC);
 }
 
+/* HOLD on stale poses: back to RUN once they have been usable for stale_resume_periods in a row and
+ * nothing else holds the robot; this period is planned then. */
+static void resume_when_fresh(ks_app *a, uint8_t cause)
+{
+    ks_target tg[KS_MAX_EES];
+    uint8_t bad;
+    if (cause != KS_LINK_REASON_NONE ||
+        ks_targets_at(&a->task, a->track, &a->cfg.targets, a->sync_us, a->cfg.period_us, tg, &bad) != KS_TARGETS_OK) {
+        a->fresh_periods = 0;
+        return;
+    }
+    if (++a->fresh_periods < a->cfg.stale_resume_periods) return;
+    a->fresh_periods = 0;
+    ks_app_enter(a, KS_LINK_STATE_RUN);
+    run_step(a);
+}
+
 /* The period's work, once feedback is in (or its deadline passed). */
 static void plan(ks_app *a)
 {
@@ -140,6 +158,9 @@ static void plan(ks_app *a)
     case KS_LINK_STATE_RUN:
         if (cause != KS_LINK_REASON_NONE) ks_app_hold(a, cause, node, emcy);
         else run_step(a);
+        break;
+    case KS_LINK_STATE_HOLD:
+        if (a->reason == KS_LINK_REASON_TARGET_STALE && a->cfg.stale_resume_periods) resume_when_fresh(a, cause);
         break;
     default:
         break;

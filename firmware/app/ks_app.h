@@ -26,6 +26,8 @@ typedef struct {
     uint32_t tpdo_deadline_us;     /* after SYNC: plan with the feedback that has arrived by then */
     uint8_t silent_periods;        /* a drive without TPDO for this many periods in a row: HOLD */
     ks_targets_limits targets;     /* stale and jump limits of object poses */
+    uint8_t stale_resume_periods;  /* a hold on stale poses ends by itself after this many periods of
+                                      usable ones (a camera back from a drop-out); 0: only start ends it */
     ks_co_config co;               /* joint-bus timing */
     uint32_t (*clock)(void *ctx);  /* reads the clock, for the loop time; NULL: not measured */
     void *clock_ctx;
@@ -62,13 +64,15 @@ typedef struct {
     bool fault_reset;              /* the next RPDOs carry a fault reset */
     uint32_t sync_us;              /* this period's SYNC instant */
     uint8_t missing[KS_MAX_JOINTS];/* periods in a row without each drive's TPDO */
+    uint8_t fresh_periods;         /* HOLD on stale poses: periods in a row with usable ones since */
     float theta[KS_MAX_JOINTS];    /* measured joint positions (last known) */
     int32_t hold[KS_MAX_JOINTS];   /* the command held outside RUN, counts */
     ks_app_counters n;
 } ks_app;
 
 /* Defaults for model at period_us: planner defaults with mu 0.02 and lambda 1e-4, 60 % deadline, HOLD after 3 silent
- * periods, poses stale after 200 ms or faster than 1 m/s / 3 rad/s, heartbeats every 100 ms. */
+ * periods, poses stale after 200 ms or faster than 1 m/s / 3 rad/s, a stale hold over after 3 periods of usable
+ * poses, heartbeats every 100 ms. */
 void ks_app_config_default(ks_app_config *c, const ks_model *model, uint32_t period_us);
 
 /* Starts the app: configuration of the drives begins now. */

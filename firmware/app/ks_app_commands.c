@@ -33,6 +33,7 @@ void ks_app_hold(ks_app *a, uint8_t reason, uint8_t node, uint16_t emcy_code)
     a->reason = reason;
     a->fault_node = node;
     a->emcy_code = emcy_code;
+    a->fresh_periods = 0;
     if (a->state == KS_LINK_STATE_RUN) a->state = KS_LINK_STATE_HOLD;
     ks_link_fault x = {reason, node, emcy_code, a->n.periods};
     ks_can_frame f;

@@ -227,6 +227,9 @@ static void test_shutdown_safe(void **state)
     }
 }
 
+/* Poses stop (a camera drop-out): HOLD on stale targets; they come back: RUN again by itself after
+ * stale_resume_periods periods with usable poses. Without the resume, only start ends it; a hold for
+ * another reason (the hold command) never ends by itself. */
 static void test_stale_target(void **state)
 {
     (void)state;
@@ -236,7 +239,25 @@ static void test_stale_target(void **state)
     assert_int_equal(rig.app.state, KS_LINK_STATE_HOLD);
     assert_int_equal(rig.app.reason, KS_LINK_REASON_TARGET_STALE);
     rig.host_sends_poses = true;
+    rig_run(&rig, 20000u); /* fresh for 2 periods or less: still held */
+    assert_int_equal(rig.app.state, KS_LINK_STATE_HOLD);
+    rig_run(&rig, 50000u);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_RUN);
+    assert_int_equal(rig.app.reason, KS_LINK_REASON_NONE);
+
+    rig_send_command(&rig, KS_LINK_CMD_HOLD);
     rig_run(&rig, 100000u);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_HOLD); /* poses flow, but someone held it */
+
+    rig.app.cfg.stale_resume_periods = 0;
+    rig_send_command(&rig, KS_LINK_CMD_START);
+    rig_run(&rig, 20000u);
+    rig.host_sends_poses = false;
+    rig_run(&rig, 300000u);
+    assert_int_equal(rig.app.reason, KS_LINK_REASON_TARGET_STALE);
+    rig.host_sends_poses = true;
+    rig_run(&rig, 100000u);
+    assert_int_equal(rig.app.state, KS_LINK_STATE_HOLD);
     rig_send_command(&rig, KS_LINK_CMD_START);
     rig_run(&rig, 50000u);
     assert_int_equal(rig.app.state, KS_LINK_STATE_RUN);

@@ -25,6 +25,7 @@ expect() {
 
 expect 0 "" --help
 grep -q -- "--silent-periods N" "$tmp/out" || { echo "FAIL: --help does not list --silent-periods"; fails=$((fails + 1)); }
+grep -q -- "--pose-timeout MS" "$tmp/out" || { echo "FAIL: --help does not list --pose-timeout"; fails=$((fails + 1)); }
 expect 2 "--can and --robot are required" --robot dual_arm_13
 expect 2 "--can needs a value" --can
 expect 2 "unknown robot 'foo'" --can can0 --robot foo
@@ -33,12 +34,15 @@ expect 2 "--rate 30: the drives' interpolation period (0x60C2) cannot be 33333.3
 for bad in 0 256 3x -1; do
   expect 2 "--silent-periods takes a whole number from 1 to 255, not '$bad'" --can can0 --robot dual_arm_13 --silent-periods "$bad"
 done
+for bad in 0 10001 2s; do
+  expect 2 "--pose-timeout takes a whole number of ms from 1 to 10000, not '$bad'" --can can0 --robot dual_arm_13 --pose-timeout "$bad"
+done
 expect 2 "unknown option '--bogus'" --bogus 1
 # good options get as far as the bus: no CAN in this kernel, or no such interface in one with CAN
 if python3 -c 'import socket; socket.socket(socket.AF_CAN, socket.SOCK_RAW, socket.CAN_RAW)' 2>/dev/null; then
-  expect 1 "no CAN interface 'ksfw-none0'" --can ksfw-none0 --robot dual_arm_13 --silent-periods 10
+  expect 1 "no CAN interface 'ksfw-none0'" --can ksfw-none0 --robot dual_arm_13 --silent-periods 10 --pose-timeout 400
 else
-  expect 1 "this kernel has no CAN support; run inside the rig (make hil)" --can can0 --robot dual_arm_13 --silent-periods 10
+  expect 1 "this kernel has no CAN support; run inside the rig (make hil)" --can can0 --robot dual_arm_13 --silent-periods 10 --pose-timeout 400
 fi
 echo "test_cli (kinsync-fw): $((checks - fails)) of $checks checks passed"
 [ $fails -eq 0 ]

@@ -1,4 +1,4 @@
-/* Real-time hygiene for the Linux programs on the bus (firmware loop, simulated drives, gateway). */
+/* Real-time hygiene for the rig's Linux programs (firmware loop, drives, gateway, task generator). */
 #ifndef KS_LOCK_MEMORY_H
 #define KS_LOCK_MEMORY_H
 

@@ -41,7 +41,7 @@ static int send_frame(void *ctx, const ks_can_frame *f) { return ks_socketcan_qu
 
 static void usage(FILE *f)
 {
-    fprintf(f, "usage: kinsync-fw --can IF --robot NAME [--rate HZ] [--silent-periods N] [--help]\n"
+    fprintf(f, "usage: kinsync-fw --can IF --robot NAME [--rate HZ] [--silent-periods N] [--pose-timeout MS] [--help]\n"
                "Runs the kinsync planner loop on SocketCAN interface IF as the CANopen manager of the\n"
                "robot's CiA 402 drives (node j+1 drives joint j) and the end of the host link.\n"
                "  --can IF       CAN interface (can0 with a USB-CAN adapter, vcan0 in the rig)\n"
@@ -49,7 +49,9 @@ static void usage(FILE *f)
     for (const ks_model *const *m = ks_robots; *m; m++) fprintf(f, " %s", (*m)->name);
     fprintf(f, "\n  --rate HZ      control rate, SYNC period = 1/HZ (default 100, 1..1000)\n"
                "  --silent-periods N\n"
-               "                 HOLD when a drive's TPDO1 is missing N periods in a row (default 3, 1..255)\n");
+               "                 HOLD when a drive's TPDO1 is missing N periods in a row (default 3, 1..255)\n"
+               "  --pose-timeout MS\n"
+               "                 HOLD when an object pose is older than MS at a SYNC (default 200, 1..10000)\n");
 }
 
 /* v as a whole number from 1 to max, or 0 if it is not one */
@@ -65,6 +67,7 @@ typedef struct {
     const ks_model *model;
     unsigned rate;
     unsigned silent_periods; /* 0: the app's default */
+    unsigned pose_timeout_ms; /* 0: the app's default */
 } options;
 
 static int parse_args(int argc, char **argv, options *o)
@@ -110,6 +113,13 @@ static int parse_args(int argc, char **argv, options *o)
                 return -1;
             }
             o->silent_periods = (unsigned)n;
+        } else if (!strcmp(opt, "--pose-timeout")) {
+            unsigned long n = whole_number(v, 10000);
+            if (n == 0) {
+                fprintf(stderr, "kinsync-fw: --pose-timeout takes a whole number of ms from 1 to 10000, not '%s'\n", v);
+                return -1;
+            }
+            o->pose_timeout_ms = (unsigned)n;
         } else {
             fprintf(stderr, "kinsync-fw: unknown option '%s' (see --help)\n", opt);
             return -1;
@@ -146,6 +156,7 @@ int main(int argc, char **argv)
     ks_app_config cfg;
     ks_app_config_default(&cfg, model, (uint32_t)period);
     if (o.silent_periods) cfg.silent_periods = (uint8_t)o.silent_periods;
+    if (o.pose_timeout_ms) cfg.targets.timeout_us = o.pose_timeout_ms * 1000u;
     cfg.clock = clock_us;
     static ks_app app;
     ks_can_tx tx = {send_frame, &bus};

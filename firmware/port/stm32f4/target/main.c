@@ -26,6 +26,9 @@
 #ifndef KS_SILENT_PERIODS
 #define KS_SILENT_PERIODS 0u /* HOLD when a drive's feedback is missing this many periods; 0: the app's default */
 #endif
+#ifndef KS_POSE_TIMEOUT_MS
+#define KS_POSE_TIMEOUT_MS 0u /* an object pose older than this at a SYNC is stale; 0: the app's default */
+#endif
 #ifndef KS_DEADLINE_PERCENT
 #define KS_DEADLINE_PERCENT 0u /* of the period: plan with the feedback in by then; 0: the app's default */
 #endif
@@ -120,6 +123,7 @@ int main(void)
     ks_app_config_default(&cfg, model, PERIOD_US);
     if (KS_SILENT_PERIODS) cfg.silent_periods = (uint8_t)KS_SILENT_PERIODS;
     if (KS_DEADLINE_PERCENT) cfg.tpdo_deadline_us = PERIOD_US / 100u * KS_DEADLINE_PERCENT;
+    if (KS_POSE_TIMEOUT_MS) cfg.targets.timeout_us = KS_POSE_TIMEOUT_MS * 1000u;
     cfg.clock = app_clock;
     cfg.watchdog_test = watchdog_test;
     const ks_can_tx tx = {ks_board_bus_send, 0};
