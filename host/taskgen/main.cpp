@@ -5,11 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <lcm/lcm-cpp.hpp>
 #include <string>
 
+#include "lock_memory.h"
 #include "mcast_route.hpp"
+#include "mono_clock.hpp"
 #include "poses.hpp"
 #include "task_file.hpp"
 
@@ -75,19 +76,6 @@ Options parse(int argc, char **argv)
     return o;
 }
 
-int64_t now_us()
-{
-    timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return int64_t(ts.tv_sec) * 1000000 + ts.tv_nsec / 1000;
-}
-
-void sleep_until_us(int64_t t)
-{
-    timespec ts{static_cast<time_t>(t / 1000000), static_cast<long>(t % 1000000) * 1000};
-    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);  // EINTR: the loop checks g_stop
-}
-
 }  // namespace
 
 int main(int argc, char **argv)
@@ -112,6 +100,7 @@ int main(int argc, char **argv)
                                  : ("LCM needs a multicast route on lo, and " + why).c_str());
         return 1;
     }
+    ks_lock_memory("kinsync-taskgen");  // its publishing is the poses' clock: no page fault in the loop
     struct sigaction sa {};
     sa.sa_handler = on_signal;
     sigaction(SIGINT, &sa, nullptr);
@@ -119,14 +108,14 @@ int main(int argc, char **argv)
     std::fprintf(stderr, "taskgen: task '%s', object frames: %zu, on OBJECT_POSES at %.4g Hz: hold %.4g s, motion %.4g s\n",
                  t.name.c_str(), t.task.frames.size(), rate, o.hold, duration);
 
-    const int64_t t0 = now_us(), period_us = std::llround(1e6 / rate);
+    const int64_t t0 = ks::mono_us(), period_us = std::llround(1e6 / rate);
     int64_t next = t0, next_report = t0 + 1000000;
     long sent = 0, failed = 0;
     int32_t seq = 0;
     while (!g_stop) {
-        sleep_until_us(next);
+        ks::sleep_until_us(next);  // EINTR: the loop checks g_stop
         if (g_stop) break;
-        const int64_t now = now_us();
+        const int64_t now = ks::mono_us();
         const double t_run = double(now - t0) * 1e-6;
         if (t_run > o.hold + duration) break;
         const double tau = ks::task_time(t_run, o.hold);
@@ -143,6 +132,6 @@ int main(int argc, char **argv)
     }
     std::fprintf(stderr, "taskgen: %s after %.1f s: %ld messages sent, %ld failed\n",
                  g_stop ? (g_stop == SIGINT ? "stopped by SIGINT" : "stopped by SIGTERM") : "done",
-                 double(now_us() - t0) * 1e-6, sent, failed);
+                 double(ks::mono_us() - t0) * 1e-6, sent, failed);
     return failed ? 1 : 0;
 }

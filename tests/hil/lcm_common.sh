@@ -4,24 +4,36 @@
 # candump log; the limits per task are in tests/hil/lcm_limits.json (derivation: docs/rig.md).
 . "$REPO/tests/hil/rig_common.sh"
 REACH_S=15   # static poses first: the reach to the initial grasp
+JUDGE_ARGS=()
 
 task_field() {   # task_field FILE KEY: a top-level field of a task file, numbers joined by commas
   python3 -c 'import json, sys; v = json.load(open(sys.argv[1]))[sys.argv[2]]
 print(",".join(repr(float(x)) for x in v) if isinstance(v, list) else v)' "$1" "$2"
 }
 
+# The pose source: POSE_SOURCE names a function FILE REACH DURATION that starts it (hil_start) and
+# sets POSE_PROC to its name; the task generator by default.
+# The generator would outlive the run by 20 s: the firmware is stopped while poses still flow.
+poses_from_taskgen() {
+  POSE_PROC=taskgen
+  hil_start taskgen taskset -c 0 chrt -f 47 "$bin/host/taskgen/kinsync-taskgen" --task "$1" --hold "$2" \
+    --duration "$(awk -v d="$3" 'BEGIN { print d + 20 }')"
+}
+
 # rig_lcm_task TASK [FILE]: runs host/tasks/TASK.json (or FILE, a variant of it) end to end and
-# judges it as TASK.
+# judges it as TASK (limits RIG_LIMITS, extra judge options in the array JUDGE_ARGS).
 rig_lcm_task() {
   local task=$1 file=${2:-$REPO/host/tasks/$1.json} start duration
   start=$(task_field "$file" start) || hil_fail "cannot read the start configuration of $file"
   duration=$(task_field "$file" duration) || hil_fail "cannot read the duration of $file"
   # the log goes to the guest's tmpfs while it runs (as candump's does), then to $OUT
   local lcmlog=${CANDUMP%/*}/$HIL_SCENARIO.lcmlog
-  # real-time priorities as in rig_common.sh: drives, firmware, gateway, then the logger (LCM drops
-  # what a subscriber has not taken once 30 messages wait: a starved logger would lose messages),
-  # then the generator
-  hil_start logger chrt -f 44 lcm-logger -f "$lcmlog"
+  # real-time priorities as in rig_common.sh: drives, firmware, then the generator (light, 30 Hz,
+  # the head of the chain: below the gateway it starved on a loaded host, gaps of 184 ms, stale
+  # poses), the logger (LCM drops what a subscriber has not taken once 30 messages wait: at 44,
+  # below the gateway, it lost 17 messages of each channel in one scenario on a loaded host),
+  # then the gateway
+  hil_start logger chrt -f 46 lcm-logger -f "$lcmlog"
   rig_drives "$start"
   # the gateway before the firmware: no backlog of firmware frames, so no burst of LCM messages.
   # LCM publishers stay on one CPU (taskset): loopback delivers a datagram through the sending CPU's
@@ -29,14 +41,12 @@ rig_lcm_task() {
   hil_start gateway taskset -c 0 chrt -f 45 "$bin/host/gateway/kinsync-gateway" --can "$CAN" --robot dual_arm_13 --task "$file" --autostart
   hil_check "gateway up" hil_wait_log gateway 'waiting for FW_STATUS' 20
   rig_fw_up
-  # the generator would outlive the run by 20 s: the firmware is stopped while poses still flow
   local run_s
   run_s=$(awk -v r="$REACH_S" -v d="$duration" 'BEGIN { print r + d + 0.5 }')
-  hil_start taskgen taskset -c 0 chrt -f 40 "$bin/host/taskgen/kinsync-taskgen" --task "$file" --hold "$REACH_S" \
-    --duration "$(awk -v d="$duration" 'BEGIN { print d + 20 }')"
+  "${POSE_SOURCE:-poses_from_taskgen}" "$file" "$REACH_S" "$duration"
   sleep "$run_s"
   rig_fw_down
-  hil_stop taskgen 5
+  hil_stop "$POSE_PROC" 5
   hil_stop gateway 5
   hil_stop drives 5
   sleep 0.5   # the logger writes the last messages
@@ -47,7 +57,7 @@ rig_lcm_task() {
   [ -s "$OUT/buscheck.json" ] && hil_result bus "$(cat "$OUT/buscheck.json")"
   [ $bus -eq 0 ] || hil_fail "buscheck: $(grep FAIL "$OUT/buscheck.log" | head -3 | tr '\n' ';')"
   python3 "$REPO/tests/hil/lcm_judge.py" "$OUT/run.lcmlog" "$task" --build "$BUILD" --json "$OUT/lcm.json" \
-    --limits "$RIG_LIMITS" \
+    --limits "$RIG_LIMITS" "${JUDGE_ARGS[@]}" \
     >"$OUT/judge.log" 2>&1
   local rc=$?
   [ -s "$OUT/lcm.json" ] && hil_result lcm "$(cat "$OUT/lcm.json")"

@@ -22,12 +22,17 @@ rig_drives() {
 # host can stop one of the guest's CPUs for up to about 50 ms (measured), and a stopped drive is
 # then silent for the firmware on the other one. docs/rig.md.
 SILENT_PERIODS=10
+# Poses are stale after this long (the firmware's default is 200 ms): on these shared machines other
+# tenants' load stalled the guest's gateway for 150 to 370 ms at a time while the generator kept
+# publishing on time (docs/rig.md). A camera drop-out of 0.5 s still holds.
+POSE_TIMEOUT_MS=400
 
 RIG_LIMITS=task   # the group of tracking limits in tests/hil/lcm_limits.json (image_common.sh: image_task)
 
 # rig_fw: the posix firmware for dual_arm_13 at 100 Hz.
 rig_fw() {
-  hil_start fw chrt -f 50 "$FW" --can "$CAN" --robot dual_arm_13 --rate 100 --silent-periods $SILENT_PERIODS
+  hil_start fw chrt -f 50 "$FW" --can "$CAN" --robot dual_arm_13 --rate 100 --silent-periods $SILENT_PERIODS \
+    --pose-timeout $POSE_TIMEOUT_MS
 }
 
 # The firmware under test, started once the drives run and stopped before them: the posix build
