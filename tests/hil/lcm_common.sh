@@ -30,10 +30,10 @@ rig_lcm_task() {
   local lcmlog=${CANDUMP%/*}/$HIL_SCENARIO.lcmlog
   # real-time priorities as in rig_common.sh: drives, firmware, then the generator (light, 30 Hz,
   # the head of the chain: below the gateway it starved on a loaded host, gaps of 184 ms, stale
-  # poses), the logger (LCM drops what a subscriber has not taken once 30 messages wait: at 44,
-  # below the gateway, it lost 17 messages of each channel in one scenario on a loaded host),
-  # then the gateway
-  hil_start logger chrt -f 46 lcm-logger -f "$lcmlog"
+  # poses), the gateway, then the logger (LCM drops what a subscriber has not taken once 30
+  # messages wait: a starved logger would lose messages; above the gateway it took 40 % of the
+  # gateway's CPU, and the gateway fell 1.5 s behind on a loaded host)
+  hil_start logger chrt -f 44 lcm-logger -f "$lcmlog"
   rig_drives "$start"
   # the gateway before the firmware: no backlog of firmware frames, so no burst of LCM messages.
   # LCM publishers stay on one CPU (taskset): loopback delivers a datagram through the sending CPU's
