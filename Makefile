@@ -46,6 +46,7 @@ include firmware/port/stm32f4/stm32f4.mk
 include tools/sim/sim.mk
 include host/taskgen/taskgen.mk
 include host/gateway/gateway.mk
+include host/vision/vision.mk
 include tools/linksend/linksend.mk
 include tools/buscheck/buscheck.mk
 include tools/kdlref/kdlref.mk

@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "json_fields.hpp"
+#include "task_fields.hpp"
 
 extern "C" {
 #include "ks_link.h"
@@ -30,37 +31,11 @@ std::string num(double x)
     return b;
 }
 
-// position + (rotvec | quaternion)
-Eigen::Isometry3d read_pose(const Field &f)
-{
-    const std::string what = "a pose {position, rotvec or quaternion}";
-    Object o = f.object(what, {"position", "rotvec", "quaternion"});
-    Eigen::Vector3d p = o.req("position").vec3("a position [x, y, z] (m)");
-    auto rv = o.opt("rotvec");
-    auto q = o.opt("quaternion");
-    if (rv.has_value() == q.has_value())
-        f.fail("exactly one of rotvec [rx, ry, rz] (rad) or quaternion [w, x, y, z]", rv ? "both" : "neither");
-    if (rv) {
-        Eigen::Vector3d r = rv->vec3("a rotation vector [rx, ry, rz] (rad)");
-        if (r.norm() > M_PI + kUnitTol) rv->fail("a rotation vector of angle <= pi (rad, not degrees)", "angle " + num(r.norm()));
-        return pose_from_rotvec(p, r);
-    }
-    std::vector<Field> c = q->array(4, 4, "a unit quaternion [w, x, y, z]");
-    double w[4];
-    for (int k = 0; k < 4; k++) w[k] = c[static_cast<size_t>(k)].number("a finite number");
-    Eigen::Quaterniond qq(w[0], w[1], w[2], w[3]);
-    if (std::fabs(qq.norm() - 1.0) > kUnitTol) q->fail("a unit quaternion [w, x, y, z] (norm 1 within 1e-6)", "norm " + num(qq.norm()));
-    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.linear() = qq.normalized().toRotationMatrix();
-    t.translation() = p;
-    return t;
-}
-
 FrameMotion read_frame(const Field &f)
 {
     Object o = f.object("an object frame {start, motion}", {"start", "motion"});
     FrameMotion fm;
-    fm.start = read_pose(o.req("start"));
+    fm.start = read_task_pose(o.req("start"));
     auto mf = o.opt("motion");
     if (!mf) return fm;  // a fixed frame
     Object m = mf->object("a motion {axis, rot_rate, lin_vel, period}", {"axis", "rot_rate", "lin_vel", "period"});
@@ -127,7 +102,7 @@ void read_ees(const Field &f, int robot_ees, TaskMotion &task)
     for (const Field &e : f.array(robot_ees > 0 ? robot_ees : 1, robot_ees > 0 ? robot_ees : KS_MAX_EES, what)) {
         Object o = e.object("an EE {frame, grasp}", {"frame", "grasp"});
         int frame = int(o.req("frame").integer(0, nf - 1, "an object frame id 0.." + std::to_string(nf - 1)));
-        task.grasps.push_back(grasp_at(task, frame, read_pose(o.req("grasp"))));
+        task.grasps.push_back(grasp_at(task, frame, read_task_pose(o.req("grasp"))));
     }
 }
 
@@ -156,7 +131,7 @@ TaskFile read_task(const std::string &path, int robot_joints, int robot_ees)
     nlohmann::json root = jsonf::parse_file(path);
     Object o = Field(&root, "", path).object("a task object (docs/tasks.md)",
                                              {"name", "description", "robot", "frames", "ees", "start", "duration",
-                                              "pose_rate", "reach", "sim", "firmware"});
+                                              "pose_rate", "reach", "sim", "firmware", "vision"});
     TaskFile t;
     t.path = path;
     t.name = read_name(o.req("name"));
@@ -173,10 +148,36 @@ TaskFile read_task(const std::string &path, int robot_joints, int robot_ees)
     t.reach_periods_max = int(r.req("periods_max").integer(1, 10000000, "a period count 1..10000000"));
     t.sim_params = read_sim(o.req("sim"));
     t.firmware = read_firmware(o.req("firmware"));
+    if (auto v = o.opt("vision")) t.vision = read_task_vision(*v, t.task.frames);
     return t;
 }
 
 }  // namespace
+
+Eigen::Isometry3d read_task_pose(const jsonf::Field &f)
+{
+    const std::string what = "a pose {position, rotvec or quaternion}";
+    jsonf::Object o = f.object(what, {"position", "rotvec", "quaternion"});
+    Eigen::Vector3d p = o.req("position").vec3("a position [x, y, z] (m)");
+    auto rv = o.opt("rotvec");
+    auto q = o.opt("quaternion");
+    if (rv.has_value() == q.has_value())
+        f.fail("exactly one of rotvec [rx, ry, rz] (rad) or quaternion [w, x, y, z]", rv ? "both" : "neither");
+    if (rv) {
+        Eigen::Vector3d r = rv->vec3("a rotation vector [rx, ry, rz] (rad)");
+        if (r.norm() > M_PI + kUnitTol) rv->fail("a rotation vector of angle <= pi (rad, not degrees)", "angle " + num(r.norm()));
+        return pose_from_rotvec(p, r);
+    }
+    std::vector<Field> c = q->array(4, 4, "a unit quaternion [w, x, y, z]");
+    double w[4];
+    for (int k = 0; k < 4; k++) w[k] = c[static_cast<size_t>(k)].number("a finite number");
+    Eigen::Quaterniond qq(w[0], w[1], w[2], w[3]);
+    if (std::fabs(qq.norm() - 1.0) > kUnitTol) q->fail("a unit quaternion [w, x, y, z] (norm 1 within 1e-6)", "norm " + num(qq.norm()));
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.linear() = qq.normalized().toRotationMatrix();
+    t.translation() = p;
+    return t;
+}
 
 TaskFile load_task_file(const std::string &path, int robot_joints, int robot_ees)
 {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "task_motion.hpp"
+#include "task_vision.hpp"
 
 extern "C" {
 #include "ks_planner.h"
@@ -40,6 +41,7 @@ struct TaskFile {
     float reach_tol = 1e-3f;    // weighted error norm that ends the reach phase
     int reach_periods_max = 0;  // simulator: reach phase cut after this many periods
     double rate_hz = 30.0;      // object pose rate of the task generator
+    TaskVision vision;          // markers and colour balls on the object frames (optional)
 };
 
 // Reads and checks a task file; throws TaskFileError. robot_joints/robot_ees > 0: the robot's sizes,

@@ -45,7 +45,10 @@ const char *kBase = R"({
   "reach": {"tol": 0.001, "periods_max": 20000},
   "sim": {"mu": 0.005, "lambda": 0.01, "dt": 0.05, "char_length": 0.001, "subbase_gain": 5.0,
           "network": {"eta": 0.03, "c": 2.0, "sigma": 1e-5, "delta": 1e-5}},
-  "firmware": {"method": "subbase", "network": true, "mu": 0.02, "lambda": 0.01, "subbase_gain": 0.2, "network_eta": 0.03}
+  "firmware": {"method": "subbase", "network": true, "mu": 0.02, "lambda": 0.01, "subbase_gain": 0.2, "network_eta": 0.03},
+  "vision": {"dictionary": "DICT_4X4_50",
+             "markers": [{"id": 3, "frame": 1, "size": 0.04, "at": {"position": [0, 0, 0.01], "rotvec": [0.5, 0, 0]}}],
+             "blobs": [{"frame": 0, "hsv_low": [0, 150, 100], "hsv_high": [8, 255, 255], "diameter": 0.02, "at": [0.1, 0, 0]}]}
 })";
 
 // Writes text to <g_dir>/name.json and returns the path.
@@ -116,6 +119,17 @@ void base_file_loads(void **)
     assert_pose(t.task.target(0, 0.0), Eigen::Vector3d(0.1, -0.3, 0), rodrigues(Eigen::Vector3d(1.2, -1.2, -1.2)));
     assert_true(t.firmware.method == KS_METHOD_SUBBASE && t.firmware.network);
     assert_true(t.firmware.subbase_gain == 0.2f && t.firmware.mu == 0.02f);
+    // vision: the marker on frame 1, its pose; speed limits twice the motion's plus 0.05 m/s, 0.2 rad/s
+    assert_true(t.vision.present);
+    assert_string_equal(t.vision.dictionary.c_str(), "DICT_4X4_50");
+    assert_int_equal(t.vision.markers.size(), 1);
+    assert_int_equal(t.vision.markers[0].id, 3);
+    assert_int_equal(t.vision.markers[0].frame, 1);
+    assert_pose(t.vision.markers[0].at, Eigen::Vector3d(0, 0, 0.01), rodrigues(Eigen::Vector3d(0.5, 0, 0)));
+    assert_int_equal(t.vision.blobs.size(), 1);
+    assert_true(t.vision.blobs[0].diameter == 0.02 && t.vision.blobs[0].hsv_high.x() == 8);
+    assert_true(std::fabs(t.vision.max_speed[0] - (2 * 0.003 + 0.05)) < 1e-12 && t.vision.max_speed[1] == 0.05);
+    assert_true(std::fabs(t.vision.max_rot_speed[0] - (2 * 0.01 + 0.2)) < 1e-12 && t.vision.max_rot_speed[1] == 0.2);
 }
 
 struct Broken {
@@ -133,7 +147,7 @@ const Broken kBroken[] = {
      "ees[1].grasp.position: key given twice; expected each key once per object"},
     {"unknown key", "\"duration\":", "\"durations\":",
      "durations: unknown key; expected one of name, description, robot, frames, ees, start, duration, pose_rate, "
-     "reach, sim, firmware"},
+     "reach, sim, firmware, vision"},
     {"unknown nested key", "{\"frame\": 0, \"grasp\"", "{\"frame\": 0, \"gras\"",
      "ees[0].gras: unknown key; expected one of frame, grasp"},
     {"missing key", "\"pose_rate\": 30,", "", "pose_rate: missing; expected a pose rate in (0, 1000] (Hz)"},
@@ -180,6 +194,24 @@ const Broken kBroken[] = {
     {"joint limit", "[0.1, 0.2,", "[7, 0.2,",
      "start[0]: expected a position within the limits [-6.28319, 6.28319] of joint j1, got 7"},
     {"network params", "\"sigma\": 1e-5", "\"sigma\": -1e-5", "sim.network.sigma: expected a sigma > 0, got -1e-05"},
+    {"marker frame", "\"id\": 3, \"frame\": 1", "\"id\": 3, \"frame\": 2", "vision.markers[0].frame: expected an object frame id 0..1, got 2"},
+    {"marker size", "\"size\": 0.04", "\"size\": 0", "vision.markers[0].size: expected a marker side in (0, 1] (m, the black square), got 0"},
+    {"marker id twice", "{\"id\": 3,", "{\"id\": 3, \"frame\": 0, \"size\": 0.04, \"at\": {\"position\": [0, 0, 0], \"rotvec\": [0, 0, 0]}}, {\"id\": 3,",
+     "vision.markers[1]: expected a marker id not used twice, got id 3 again"},
+    {"marker pose", "\"rotvec\": [0.5, 0, 0]", "\"rotvec\": [5, 0, 0]",
+     "vision.markers[0].at.rotvec: expected a rotation vector of angle <= pi (rad, not degrees), got angle 5"},
+    {"hsv range", "\"hsv_high\": [8, 255, 255]", "\"hsv_high\": [8, 255, 300]",
+     "vision.blobs[0].hsv_high: expected an HSV colour [h, s, v] (h 0..180, s and v 0..255, OpenCV's ranges), got [8, 255, 300]"},
+    {"hsv order", "\"hsv_low\": [0, 150, 100]", "\"hsv_low\": [10, 150, 100]",
+     "vision.blobs[0].hsv_high: expected an HSV colour at or above hsv_low [10, 150, 100] in each channel, got [8, 255, 255]"},
+    {"vision key", "\"markers\": [{", "\"markers\": [], \"m\": [{",
+     "vision.m: unknown key; expected one of dictionary, markers, blobs, max_speed, max_rot_speed"},
+    {"nothing to see",
+     "\"markers\": [{\"id\": 3, \"frame\": 1, \"size\": 0.04, \"at\": {\"position\": [0, 0, 0.01], \"rotvec\": [0.5, 0, 0]}}],\n"
+     "             \"blobs\": [{\"frame\": 0, \"hsv_low\": [0, 150, 100], \"hsv_high\": [8, 255, 255], \"diameter\": 0.02, \"at\": [0.1, 0, 0]}]",
+     "\"markers\": []", "vision: expected at least one marker or colour blob, got none"},
+    {"max speed", "\"dictionary\": \"DICT_4X4_50\",", "\"dictionary\": \"DICT_4X4_50\", \"max_speed\": -1,",
+     "vision.max_speed: expected a speed > 0 (m/s), got -1"},
 };
 
 void broken_files(void **)

@@ -1,5 +1,6 @@
 # tools/bench: make bench prints planner period timings, ours against a KDL baseline, then the
-# period's instructions and estimated cycles on the STM32F405 image in QEMU (image_bench.py).
+# period's instructions and estimated cycles on the STM32F405 image in QEMU (image_bench.py), then
+# kinsync-vision's latency and accuracy on the synthetic camera (vision_bench.cpp).
 BENCH_SRC := tools/bench/bench.cpp tools/sim/scenarios.cpp $(TASK_SRC) $(KDLREF_SRC)
 BENCH := $(BUILD)/rel/tools/bench/kinsync-bench
 
@@ -8,8 +9,16 @@ $(BUILD)/rel/tools/bench/%.o: HOST_CXXFLAGS += $(KDLREF_CFLAGS)
 $(BENCH): $(call objs,rel,$(BENCH_SRC)) $(call objs,rel,$(CORE_SRC) $(ROBOT_C))
 	$(CXX) -o $@ $^ $(KDLREF_LIBS) -lm
 
+VISION_BENCH := $(BUILD)/rel/tools/bench/kinsync-vision-bench
+$(BUILD)/rel/tools/bench/vision_bench.o: INCLUDES += $(VISION_INCLUDES)
+$(BUILD)/rel/tools/bench/vision_bench.o: | $(LCMTYPES_CPP)
+$(VISION_BENCH): $(call objs,rel,tools/bench/vision_bench.cpp $(VISION_LIB_SRC))
+	$(CXX) -o $@ $^ $(OPENCV_LIBS) -lm
+
 .PHONY: bench
-bench: $(BENCH) $(FW_BENCH_IMAGE).elf
+bench: $(BENCH) $(FW_BENCH_IMAGE).elf $(VISION_BENCH)
 	$(BENCH)
 	@echo
 	tools/bench/image_bench.py $(FW_BENCH_IMAGE).elf
+	@echo
+	$(VISION_BENCH)

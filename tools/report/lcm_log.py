@@ -17,6 +17,7 @@ CHANNELS = {  # channel -> generated type name
     "EE_STATE": "ks_ee_state_t",
     "JOINT_STATE": "ks_joint_state_t",
     "FAULTS": "ks_fault_t",
+    "VISION_TRUTH": "ks_object_poses_t",  # kinsync-vision's synthetic camera: the poses it showed
 }
 
 

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Report of a rig run or a real robot from its LCM log: the paper's Figs 12/14/16 panels, network
-gains, planner states, and a summary table; one HTML page and summary.json.
+gains, planner states, with kinsync-vision its latency and pose error over time, and a summary
+table; one HTML page and summary.json.
 
 usage: rig_report.py LOG OUT_DIR [--build BUILD] [--title TEXT]
 Works on lcm-logger logs, recorded live or from a log replayed with lcm-logplayer.
@@ -38,6 +39,41 @@ def plot_gains_states(t, log, n_e, msgs, t0, out_dir):
         ax.axvline(0, color="grey", lw=0.6)
     axes[0].legend(fontsize=8)
     return save(fig, out_dir, "gains_states.png")
+
+
+def vision_series(msgs, t0):
+    """Per OBJECT_POSES message of kinsync-vision: time (s), latency (ms: publish - capture), and its
+    frame 0's position (mm) and rotation (deg) error against the synthetic camera's truth of the same
+    capture; None without vision messages."""
+    truth = {m.frames[0].stamp_us: m.frames[0] for _, m in msgs["VISION_TRUTH"] if m.n_frames}
+    rows = []
+    for _, m in msgs["OBJECT_POSES"]:
+        if m.source != "vision" or not m.n_frames:
+            continue
+        f = m.frames[0]
+        tr = truth.get(f.stamp_us)
+        pos = rot = np.nan
+        if tr is not None:
+            pos = np.linalg.norm(np.array(f.position) - np.array(tr.position)) * 1e3
+            dot = abs(float(np.dot(f.orientation, tr.orientation)))
+            rot = np.degrees(2 * np.arccos(min(1.0, dot)))
+        rows.append(((f.stamp_us - t0) * 1e-6, (m.utime - f.stamp_us) * 1e-3, pos, rot))
+    return np.array(rows) if rows else None
+
+
+def plot_vision(v, out_dir):
+    fig, axes = plt.subplots(1, 2, figsize=(14, 3.4))
+    axes[0].plot(v[:, 0], v[:, 1], ".", ms=2)
+    axes[0].set_title(f"vision latency, capture to publish (ms): median {np.median(v[:, 1]):.1f}, "
+                      f"p99 {np.percentile(v[:, 1], 99):.1f}")
+    axes[1].plot(v[:, 0], v[:, 2], ".", ms=2, label="position (mm)")
+    axes[1].plot(v[:, 0], v[:, 3], ".", ms=2, label="rotation (deg)")
+    axes[1].set_title("vision pose error against the synthetic camera's truth, object frame 0")
+    axes[1].legend(fontsize=8)
+    for ax in axes:
+        ax.set_xlabel("time (s)")
+        ax.axvline(0, color="grey", lw=0.6)
+    return save(fig, out_dir, "vision.png")
 
 
 def write_html(out_dir, title, summary, figures):
@@ -80,6 +116,14 @@ def main():
     os.makedirs(a.out_dir, exist_ok=True)
     figures = [("The paper's panels (Figs 12/14/16)", plot_paper_panels(t, "time (s)", log, a.title, a.out_dir, "panels.png")),
                ("Network gains and firmware state", plot_gains_states(t, log, n_e, msgs, t0, a.out_dir))]
+    v = vision_series(msgs, t0)
+    if v is not None:
+        figures.append(("Vision: latency and pose error", plot_vision(v, a.out_dir)))
+        err = v[~np.isnan(v[:, 2])]
+        summary["vision"] = {"poses": int(len(v)), "latency_ms_median": float(np.median(v[:, 1])),
+                             "latency_ms_p99": float(np.percentile(v[:, 1], 99)),
+                             "pos_err_mm_median": float(np.median(err[:, 2])) if len(err) else None,
+                             "rot_err_deg_median": float(np.median(err[:, 3])) if len(err) else None}
     with open(os.path.join(a.out_dir, "summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
         f.write("\n")

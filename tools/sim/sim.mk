@@ -1,7 +1,8 @@
 # tools/sim: the in-process simulator (kinsync-sim) on the planner core.
 # TASK_SRC: host/common's task motions and task-file parser, for every tool that reads task files
 # (their objects need -Ihost/common; task_file.o knows the repo's host/tasks, see task_path).
-TASK_SRC := host/common/task_motion.cpp host/common/task_file.cpp host/common/task_robot.cpp host/common/json_fields.cpp
+TASK_SRC := host/common/task_motion.cpp host/common/task_file.cpp host/common/task_vision.cpp host/common/task_robot.cpp \
+            host/common/json_fields.cpp
 $(BUILD)/rel/host/common/%.o $(BUILD)/san/host/common/%.o: INCLUDES += -Ihost/common
 $(BUILD)/rel/host/common/task_file.o $(BUILD)/san/host/common/task_file.o: HOST_CXXFLAGS += -DKS_TASK_DIR='"$(abspath host/tasks)"'
 

@@ -1,0 +1,167 @@
+// The four sources. Real sources stamp a frame when it arrives (the driver's own delay is not in
+// the stamp); the synthetic camera stamps the instant it shows, as an ideal camera would.
+#include "source.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "image_files.hpp"
+#include "mono_clock.hpp"
+#include "vision_error.hpp"
+
+namespace ks::vision {
+
+namespace {
+
+class SyntheticSource : public Source {
+public:
+    SyntheticSource(const TaskFile &task, const CameraModel &cam, const SyntheticRun &run) : cam_(task, cam, run.render), run_(run) {}
+
+    bool next(Frame &out) override
+    {
+        for (;; k_++) {
+            const double t = double(k_) / run_.rate_hz;
+            if (t >= run_.duration_s) return false;
+            if (dropped(t)) continue;
+            if (t0_ < 0) t0_ = mono_us() - int64_t(t * 1e6);
+            const int64_t stamp = t0_ + int64_t(t * 1e6);
+            if (run_.realtime) sleep_until_us(stamp);
+            cam_.render(t, out);
+            out.stamp_us = run_.realtime ? stamp : mono_us();
+            out.index = k_++;
+            return true;
+        }
+    }
+    std::string describe() const override { return "synthetic camera"; }
+
+private:
+    bool dropped(double t) const
+    {
+        return std::any_of(run_.dropouts.begin(), run_.dropouts.end(), [t](const auto &d) { return t >= d.first && t < d.second; });
+    }
+    SyntheticCamera cam_;
+    SyntheticRun run_;
+    int64_t k_ = 0, t0_ = -1;
+};
+
+// Paces frames of a file or folder at a rate, stamped when each is handed out.
+class Pacer {
+public:
+    explicit Pacer(double rate_hz) : period_us_(int64_t(1e6 / rate_hz)) {}
+    int64_t wait()
+    {
+        const int64_t now = mono_us();
+        next_ = next_ == 0 ? now : std::max(next_ + period_us_, now - period_us_);
+        sleep_until_us(next_);
+        return mono_us();
+    }
+
+private:
+    int64_t period_us_, next_ = 0;
+};
+
+class CaptureSource : public Source {
+public:
+    CaptureSource(cv::VideoCapture cap, std::string name, bool live, double rate_hz)
+        : cap_(std::move(cap)), name_(std::move(name)), live_(live),
+          pacer_(rate_hz > 0 ? rate_hz : (cap_.get(cv::CAP_PROP_FPS) > 0 ? cap_.get(cv::CAP_PROP_FPS) : 30.0))
+    {
+    }
+    bool next(Frame &out) override
+    {
+        const int64_t stamp = live_ ? 0 : pacer_.wait();
+        if (!cap_.read(out.image) || out.image.empty()) {
+            why_ = live_ ? name_ + ": the camera stopped delivering frames (unplugged?)" : "";
+            return false;
+        }
+        out.stamp_us = live_ ? mono_us() : stamp;
+        out.index = k_++;
+        return true;
+    }
+    std::string why() const override { return why_; }
+    std::string describe() const override { return name_; }
+
+private:
+    cv::VideoCapture cap_;
+    std::string name_, why_;
+    bool live_;
+    Pacer pacer_;
+    int64_t k_ = 0;
+};
+
+class FolderSource : public Source {
+public:
+    FolderSource(std::vector<std::string> files, std::string dir, double rate_hz)
+        : files_(std::move(files)), dir_(std::move(dir)), pacer_(rate_hz > 0 ? rate_hz : 30.0)
+    {
+    }
+    bool next(Frame &out) override
+    {
+        if (k_ >= files_.size()) return false;
+        const std::string &f = files_[k_];
+        out.image = cv::imread(f, cv::IMREAD_UNCHANGED);
+        if (out.image.empty()) {
+            why_ = f + ": not an image OpenCV can read";
+            return false;
+        }
+        if (out.image.depth() != CV_8U) out.image.convertTo(out.image, CV_8U, out.image.depth() == CV_16U ? 1.0 / 256 : 1.0);
+        if (out.image.channels() == 4) cv::cvtColor(out.image, out.image, cv::COLOR_BGRA2BGR);
+        out.stamp_us = pacer_.wait();
+        out.index = int64_t(k_++);
+        return true;
+    }
+    std::string why() const override { return why_; }
+    std::string describe() const override { return dir_ + " (" + std::to_string(files_.size()) + " images)"; }
+
+private:
+    std::vector<std::string> files_;
+    std::string dir_, why_;
+    Pacer pacer_;
+    size_t k_ = 0;
+};
+
+std::unique_ptr<Source> open_camera(const std::string &spec, int index, const std::string &device)
+{
+    cv::VideoCapture cap;
+    const bool ok = device.empty() ? cap.open(index, cv::CAP_V4L2) : cap.open(device, cv::CAP_V4L2);
+    if (!ok || !cap.isOpened())
+        throw Error("--source " + spec + ": cannot open the V4L2 camera (" + (device.empty() ? "/dev/video" + std::to_string(index) : device) +
+                    "): is it plugged in (ls /dev/video*), in use by another program, or readable by this user (group video)?");
+    return std::make_unique<CaptureSource>(std::move(cap), spec, true, 0.0);
+}
+
+}  // namespace
+
+std::unique_ptr<Source> synthetic_source(const TaskFile &task, const CameraModel &cam, const SyntheticRun &run)
+{
+    return std::make_unique<SyntheticSource>(task, cam, run);
+}
+
+std::unique_ptr<Source> open_source(const std::string &spec, double rate_hz)
+{
+    namespace fs = std::filesystem;
+    if (spec.rfind("camera:", 0) == 0) {
+        const std::string n = spec.substr(7);
+        if (n.empty() || !std::all_of(n.begin(), n.end(), ::isdigit))
+            throw Error("--source " + spec + ": expected camera:N with N the camera's index (0 for /dev/video0)");
+        return open_camera(spec, std::stoi(n), "");
+    }
+    if (spec.rfind("/dev/", 0) == 0) return open_camera(spec, 0, spec);
+    std::error_code ec;
+    if (fs::is_directory(spec, ec)) {
+        std::vector<std::string> files;
+        for (const fs::path &f : folder_images(spec)) files.push_back(f.string());
+        if (files.empty()) throw Error("--source " + spec + ": no images in this folder (" + kImageKinds + ")");
+        return std::make_unique<FolderSource>(std::move(files), spec, rate_hz);
+    }
+    if (!fs::exists(spec, ec))
+        throw Error("--source " + spec + ": no such file or folder (expected synthetic, camera:N, /dev/videoN, a video file or a folder of images)");
+    cv::VideoCapture cap;
+    if (!cap.open(spec) || !cap.isOpened()) throw Error("--source " + spec + ": not a video OpenCV can decode (is it a video file?)");
+    return std::make_unique<CaptureSource>(std::move(cap), spec, false, rate_hz);
+}
+
+}  // namespace ks::vision

@@ -1,0 +1,164 @@
+#!/usr/bin/python3
+"""kinsync-vision's command line: each bad-input case of docs/vision.md gives its message and exit
+status (a camera or file that cannot be opened, a calibration file with a missing or wrong field,
+a task naming an unknown marker or dictionary, bad options, --show without a display); and, where
+lo has its multicast route, a synthetic run recorded by lcm-logger on a private port: messages at
+the frame rate, source vision, poses at the task file's start pose (the hold), and a camera
+drop-out that publishes nothing for its length."""
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+BUILD = os.environ.get("BUILD", "build")
+VISION = os.path.join(BUILD, "rel", "host", "vision", "kinsync-vision")
+CAMERA = "host/vision/cameras/synthetic.yaml"
+CARRY = "host/tasks/carry.json"
+sys.dont_write_bytecode = True  # leave no __pycache__ in tools/report
+sys.path.insert(0, "tools/report")
+results = []
+
+
+def check(what, ok, detail=""):
+    results.append(ok)
+    print(f"{'ok  ' if ok else 'FAIL'} {what}{'' if ok else ': ' + detail}")
+
+
+def run(*args, env=None, timeout=60):
+    return subprocess.run([VISION, *args], capture_output=True, text=True, timeout=timeout, env=env)
+
+
+def expect(what, args, status, message, env=None):
+    p = run(*args, env=env)
+    # our line, not the first: OpenCV's video back ends may log their own lines before it
+    ours = [l for l in p.stderr.splitlines() if l.startswith("kinsync-vision: ")]
+    check(f"{what}: exit {status}, '{message}'", p.returncode == status and bool(ours) and message in ours[0],
+          f"exit {p.returncode}, stderr {p.stderr[-400:]!r}")
+
+
+def write(path, text):
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def bad_sources(tmp):
+    expect("no such camera", ["--source", "/dev/video99", "--calibration", CAMERA], 1,
+           "kinsync-vision: --source /dev/video99: cannot open the V4L2 camera (/dev/video99)")
+    expect("camera index not a number", ["--source", "camera:x", "--calibration", CAMERA], 1,
+           "--source camera:x: expected camera:N")
+    expect("not a video", ["--source", write(os.path.join(tmp, "notes.mp4"), "not a video\n"), "--calibration", CAMERA], 1,
+           f"--source {tmp}/notes.mp4: not a video OpenCV can decode")
+    expect("no such file", ["--source", os.path.join(tmp, "none.mp4"), "--calibration", CAMERA], 1,
+           f"--source {tmp}/none.mp4: no such file or folder")
+    empty = os.path.join(tmp, "empty")
+    os.mkdir(empty)
+    expect("folder without images", ["--source", empty, "--calibration", CAMERA], 1, f"--source {empty}: no images in this folder")
+    expect("a real source without a calibration", ["--source", "camera:0"], 2, "--source camera:0 needs --calibration FILE")
+
+
+def bad_calibration(tmp):
+    with open(CAMERA) as f:
+        text = f.read()
+    no_pose = write(os.path.join(tmp, "no_pose.yaml"), text[:text.index("camera_pose:")])
+    expect("calibration without camera_pose", ["--calibration", no_pose], 2, f"{no_pose}: camera_pose: missing")
+    cut = text.index("camera_matrix:")
+    no_k = write(os.path.join(tmp, "no_k.yaml"), text[:cut] + text[text.index("distortion_coefficients:"):])
+    expect("calibration without camera_matrix", ["--calibration", no_k], 2, f"{no_k}: camera_matrix: missing")
+    f0 = write(os.path.join(tmp, "f0.yaml"), text.replace("data: [ 600., 0., 319.5,", "data: [ 0., 0., 319.5,"))
+    expect("calibration with fx 0", ["--calibration", f0], 2, f"{f0}: camera_matrix: focal lengths fx, fy must be > 0")
+    expect("no calibration file", ["--calibration", os.path.join(tmp, "none.yaml")], 2, "cannot open the camera calibration file")
+
+
+def bad_tasks(tmp):
+    with open(CARRY) as f:
+        task = json.load(f)
+    task["vision"]["markers"][0]["id"] = 70
+    path = write(os.path.join(tmp, "marker70.json"), json.dumps(task))
+    expect("unknown marker", ["--task", path], 2, f"{path}: vision.markers[0].id: marker 70 is not in DICT_4X4_50 (ids 0..49)")
+    task["vision"]["markers"][0]["id"] = 1
+    task["vision"]["dictionary"] = "DICT_3X3_10"
+    path = write(os.path.join(tmp, "dict.json"), json.dumps(task))
+    expect("unknown dictionary", ["--task", path], 2, f"{path}: vision.dictionary: expected one of OpenCV's ArUco dictionaries")
+    del task["vision"]
+    path = write(os.path.join(tmp, "novision.json"), json.dumps(task))
+    expect("task without vision", ["--task", path], 2, f"{path}: vision: missing")
+
+
+def bad_options():
+    p = run("--help")
+    check("--help: exit 0, usage on stdout", p.returncode == 0 and p.stdout.startswith("usage: kinsync-vision"))
+    for args, msg in ((["--detector", "edges"], "--detector takes markers or colour, not 'edges'"),
+                      (["--rate", "0"], "--rate takes a rate in [0.1, 1000] Hz, not '0'"),
+                      (["--occlusion", "2"], "--occlusion takes a fraction in [0, 1], not '2'"),
+                      (["--dropout", "3"], "--dropout takes START:LEN (seconds), not '3'"),
+                      (["--tracking", "maybe"], "--tracking takes on or off, not 'maybe'"),
+                      (["--frobnicate", "1"], "unknown option '--frobnicate'"),
+                      (["--task"], "--task needs a value")):
+        expect(" ".join(args), args, 2, "kinsync-vision: " + msg)
+    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+    expect("--show without a display", ["--show"], 2, "--show needs a display ($DISPLAY is not set)", env=env)
+
+
+def lo_has_route():
+    with open("/proc/net/route") as f:
+        for line in f.readlines()[1:]:
+            c = line.split()
+            if c[0] == "lo" and int(c[1], 16) == 0xE0 and int(c[7], 16) == 0xF0:  # 224.0.0.0/4, little-endian hex
+                return True
+    return False
+
+
+def recorded_run(tmp):
+    url = f"udpm://239.255.76.67:{7500 + os.getpid() % 200}?ttl=0"
+    log = os.path.join(tmp, "vision.lcm")
+    logger = subprocess.Popen(["lcm-logger", f"--lcm-url={url}", log], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    time.sleep(0.5)
+    video = os.path.join(tmp, "run.avi")
+    # 3 s of the hold (the object at its start pose), no frames from 1.0 to 1.5 s
+    p = run("--hold", "10", "--duration", "3", "--rate", "20", "--dropout", "1.0:0.5", "--lcm", url, "--record", video)
+    time.sleep(0.3)
+    logger.send_signal(signal.SIGINT)
+    logger.wait(timeout=10)
+    check("recorded run: exit 0, status lines, 'stopping after 50 frames'",
+          p.returncode == 0 and "fps | latency" in p.stderr and "stopping after 50 frames" in p.stderr, p.stderr[-600:])
+    check("--record wrote a video", os.path.exists(video) and os.path.getsize(video) > 10000)
+    import lcm_log
+    msgs, stats, _ = lcm_log.decode(log, BUILD)
+    st, ms = stats["OBJECT_POSES"], [m for _, m in msgs["OBJECT_POSES"]]
+    check(f"50 messages (3 s at 20 Hz, 0.5 s dropped), none lost ({st})", st["messages"] == 50 and st["lost"] == 0)
+    if not ms:
+        return
+    check("source vision, frame 0, quality in (0, 1]", all(m.source == "vision" and m.n_frames == 1 and m.frames[0].id == 0
+                                                          and 0 < m.frames[0].quality <= 1 for m in ms))
+    stamps = [m.frames[0].stamp_us for m in ms]
+    gaps = [(b - a) / 1e6 for a, b in zip(stamps, stamps[1:])]
+    check(f"one gap of the drop-out, 0.55 s (largest {max(gaps):.3f} s), else 0.05 s",
+          abs(max(gaps) - 0.55) < 0.002 and sorted(gaps)[-2] < 0.052)
+    with open(CARRY) as f:
+        start = json.load(f)["frames"][0]["start"]["position"]
+    worst = max(sum((m.frames[0].position[i] - start[i]) ** 2 for i in range(3)) ** 0.5 for m in ms)
+    check(f"every pose within 3 mm of the task file's start position (worst {worst * 1e3:.2f} mm)", worst < 0.003)
+    check("latency: utime after the capture stamp, within 100 ms", all(0 <= m.utime - m.frames[0].stamp_us < 100000 for m in ms))
+
+
+def main():
+    with tempfile.TemporaryDirectory() as tmp:
+        bad_sources(tmp)
+        bad_calibration(tmp)
+        bad_tasks(tmp)
+        bad_options()
+        if lo_has_route() and shutil.which("lcm-logger"):
+            recorded_run(tmp)
+        else:
+            print("skip the recorded run: lo has no multicast route or lcm-logger is missing")
+    print(f"{sum(results)} of {len(results)} checks passed")
+    return 0 if all(results) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
