@@ -30,6 +30,9 @@ struct CalibrationInfo {
 // must be there too.
 CameraModel load_camera(const std::string &path, bool require_pose);
 
+// Throws Error unless image has the calibration's size (a camera at another resolution).
+void check_image_size(const cv::Mat &image, const CameraModel &cam);
+
 // Writes path in the same layout (OpenCV's FileStorage YAML); throws Error if it cannot.
 void save_camera(const std::string &path, const CameraModel &cam, const CalibrationInfo *info = nullptr);
 

@@ -29,14 +29,12 @@ constexpr double kMaxFitRms = 0.5;    // rigid fit residual, share of the ball d
 
 cv::Scalar hsv(const Eigen::Vector3d &c) { return cv::Scalar(c.x(), c.y(), c.z()); }
 
-void check_frame(const Frame &frame, cv::Size calibrated)
+void check_frame(const Frame &frame, const CameraModel &cam)
 {
     const cv::Mat &image = frame.image;
     if (image.channels() != 3)
         throw Error("the colour detector needs a colour (BGR) image, got " + std::to_string(image.channels()) + " channel(s)");
-    if (image.size() != calibrated)
-        throw Error("image of " + std::to_string(image.cols) + "x" + std::to_string(image.rows) + " px, but the calibration is for " +
-                    std::to_string(calibrated.width) + "x" + std::to_string(calibrated.height) + ": calibrate at this size (docs/vision.md)");
+    check_image_size(image, cam);
     if (!frame.depth.empty() && (frame.depth.size() != image.size() || frame.depth.type() != CV_32F))
         throw Error("the depth image must be CV_32F (m) and registered to the colour image, of its size");
 }
@@ -224,7 +222,7 @@ bool ColourDetector::solve(int frame, const std::vector<Found> &found, Detection
 
 std::vector<Detection> ColourDetector::detect(const Frame &frame, DetectStats *stats)
 {
-    check_frame(frame, cam_.size);
+    check_frame(frame, cam_);
     cv::cvtColor(frame.image, hsv_, cv::COLOR_BGR2HSV);
     std::vector<Found> found;
     for (size_t b = 0; b < task_.vision.blobs.size(); b++) {

@@ -164,9 +164,7 @@ bool MarkerDetector::solve(int frame, const std::vector<Found> &found, Detection
 std::vector<Detection> MarkerDetector::detect(const Frame &frame, DetectStats *stats)
 {
     const cv::Mat &image = frame.image;
-    if (image.size() != cam_.size)
-        throw Error("image of " + std::to_string(image.cols) + "x" + std::to_string(image.rows) + " px, but the calibration is for " +
-                    std::to_string(cam_.size.width) + "x" + std::to_string(cam_.size.height) + ": calibrate at this size (docs/vision.md)");
+    check_image_size(image, cam_);
     cv::Mat grey = image;
     if (image.channels() == 3) cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
     const size_t n_frames = task_.task.frames.size();

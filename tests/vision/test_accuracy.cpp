@@ -23,10 +23,7 @@ namespace {
 
 using namespace ks::vision;
 
-struct Errors {
-    int frames = 0, detected = 0;
-    double pos_max = 0, rot_max = 0, quality_min = 1;
-};
+using vt::Errors;
 
 Errors run(const ks::TaskFile &task, const CameraModel &cam, const SyntheticOptions &opt, bool tracking)
 {
@@ -38,12 +35,7 @@ Errors run(const ks::TaskFile &task, const CameraModel &cam, const SyntheticOpti
         sc.render(k / 3.0, f);
         DetectStats st;
         const std::vector<Detection> d = det.detect(f, &st);
-        e.frames++;
-        if (d.empty()) continue;
-        e.detected++;
-        e.pos_max = std::max(e.pos_max, vt::pos_err(d[0].pose, f.truth[0]));
-        e.rot_max = std::max(e.rot_max, vt::rot_err(d[0].pose, f.truth[0]));
-        e.quality_min = std::min(e.quality_min, double(d[0].quality));
+        e.add(d, f);
     }
     std::printf("  %s: %d of %d detected, max error %.2f mm, %.3f deg, min quality %.2f\n", tracking ? "tracking  " : "whole image",
                 e.detected, e.frames, e.pos_max * 1e3, e.rot_max * 180 / M_PI, e.quality_min);

@@ -3,7 +3,12 @@
 
 #include <cmath>
 
+#include <algorithm>
+#include <vector>
+
 #include "camera_model.hpp"
+#include "detection.hpp"
+#include "frame.hpp"
 #include "options.hpp"
 #include "task_file.hpp"
 
@@ -18,5 +23,21 @@ inline double rot_err(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b)
 {
     return Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
 }
+
+// Worst errors of a detector's object frame 0 over a sequence of synthetic frames.
+struct Errors {
+    int frames = 0, detected = 0;
+    double pos_max = 0, rot_max = 0, quality_min = 1;
+
+    void add(const std::vector<ks::vision::Detection> &d, const ks::vision::Frame &f)
+    {
+        frames++;
+        if (d.empty()) return;
+        detected++;
+        pos_max = std::max(pos_max, pos_err(d[0].pose, f.truth[0]));
+        rot_max = std::max(rot_max, rot_err(d[0].pose, f.truth[0]));
+        quality_min = std::min(quality_min, double(d[0].quality));
+    }
+};
 
 }  // namespace vt
