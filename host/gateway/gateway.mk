@@ -9,7 +9,7 @@ GATEWAY_INCLUDES := -Ihost/gateway -Ihost/common -Ifirmware/port/posix -isystem 
 
 $(BUILD)/rel/host/gateway/%.o $(BUILD)/san/host/gateway/%.o: INCLUDES += $(GATEWAY_INCLUDES)
 $(call objs,rel,$(GATEWAY_CORE_SRC) host/gateway/main.cpp) $(call objs,san,$(GATEWAY_CORE_SRC)): | $(LCMTYPES_CPP)
-$(GATEWAY): $(call objs,rel,host/gateway/main.cpp host/common/mono_clock.cpp firmware/port/posix/socketcan.c firmware/port/posix/lock_memory.c \
+$(GATEWAY): $(call objs,rel,host/gateway/main.cpp host/common/mono_clock.cpp host/common/lcm_receiver_first.cpp firmware/port/posix/socketcan.c firmware/port/posix/lock_memory.c \
                            $(GATEWAY_LIB_SRC))
 	$(CXX) -o $@ $^ $(LCM_LIBS) -lm
 

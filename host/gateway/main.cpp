@@ -13,6 +13,7 @@
 
 #include "gateway.hpp"
 #include "lcm_msg.hpp"
+#include "lcm_receiver_first.hpp"
 #include "mcast_route.hpp"
 #include "mono_clock.hpp"
 #include "options.hpp"
@@ -26,7 +27,11 @@ extern "C" {
 namespace {
 
 constexpr const char *kProg = "kinsync-gateway";
-constexpr int kLcmPerPass = 64;  // LCM messages handled per loop pass at most: CAN frames wait no longer
+// Per loop pass at most so many CAN frames, then so many LCM messages: neither input waits for the
+// other to run dry. An unbounded CAN drain never ended while the frames came as fast as a starved
+// gateway took them in, and poses waited 640 ms in the rig (docs/rig.md).
+constexpr int kCanPerPass = 64;
+constexpr int kLcmPerPass = 64;
 constexpr const char *kLcmDefault = "udpm://239.255.76.67:7667?ttl=0";
 
 volatile sig_atomic_t stop_requested = 0;
@@ -114,6 +119,7 @@ int main(int argc, char **argv)
     LcmInput in{gw.get()};
     lcm.subscribeFunction(ks::gw::kChanObjectPoses, &on_lcm, &in);
     lcm.subscribeFunction(ks::gw::kChanCommand, &on_lcm, &in);
+    if (const std::string rt = ks::lcm_receiver_first(); !rt.empty()) std::fprintf(stderr, "%s: %s\n", kProg, rt.c_str());
 
     struct sigaction sa {};
     sa.sa_handler = on_signal;
@@ -138,14 +144,14 @@ int main(int argc, char **argv)
             break;
         }
         ks_can_frame f;
-        int got;
-        while ((got = ks_socketcan_recv(&bus, &f)) == 1) gw->on_can(f, ks::mono_us());
+        int got = 0;
+        for (int i = 0; i < kCanPerPass && (got = ks_socketcan_recv(&bus, &f)) == 1; i++) gw->on_can(f, ks::mono_us());
         if (got < 0) {
             std::fprintf(stderr, "%s: error: reading %s failed: %s (interface down?)\n", kProg, o.can.c_str(), std::strerror(errno));
             status = 1;
             break;
         }
-        // every message waiting, not one per pass: the gateway's socket also gets its own ~300
+        // up to kLcmPerPass messages, not one per pass: the gateway's socket also gets its own ~300
         // messages/s (multicast loopback), and one per pass let poses queue behind them (367 ms
         // in the rig: the firmware held on a stale target)
         if (r > 0 && (p[1].revents & POLLIN))
