@@ -48,6 +48,7 @@ include host/taskgen/taskgen.mk
 include host/gateway/gateway.mk
 include host/vision/vision.mk
 include tools/linksend/linksend.mk
+include tools/lcmrec/lcmrec.mk
 include tools/buscheck/buscheck.mk
 include tools/kdlref/kdlref.mk
 include tools/bench/bench.mk

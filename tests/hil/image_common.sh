@@ -11,20 +11,7 @@ IMAGE_RATE=$(tr '\r' '\n' <"$HIL_IMAGE_LOG" | grep -a -m1 -o ' at [0-9]* Hz$' | 
 [ -n "$IMAGE_RATE" ] || hil_fail "no control rate in the image's first lines ($HIL_IMAGE_LOG)"
 hil_result image_rate_hz "$IMAGE_RATE"
 RIG_LIMITS=image_task
-
-# image_task TASK: host/tasks/TASK.json for the image, written to $OUT/TASK.json: the planner gain
-# firmware.mu acts per period and was set for the posix rig's 100 Hz; scaled by 100 / rate it
-# keeps the same error time constant (0.5 s) at the image's rate. Prints the file's path.
-image_task() {
-  python3 - "$REPO/host/tasks/$1.json" "$IMAGE_RATE" "$OUT/$1.json" <<'PY' || hil_fail "cannot write the image's $1 task"
-import json, sys
-src, rate, dst = sys.argv[1], int(sys.argv[2]), sys.argv[3]
-task = json.load(open(src))
-task["firmware"]["mu"] = task["firmware"]["mu"] * 100 / rate
-json.dump(task, open(dst, "w"), indent=1)
-print(dst)
-PY
-}
+RIG_RATE_HZ=$IMAGE_RATE   # rig_lcm_task scales the task's planner gain to it
 
 # the image's lines since its reset in this scenario
 image_lines() { tail -c +$((IMAGE_FROM + 1)) "$HIL_IMAGE_LOG" | tr '\r' '\n' | grep -a '^kinsync-stm32f405:'; }

@@ -1,10 +1,18 @@
 # Shared by the LCM rig scenarios lcm_<task>.sh: task generator -> LCM -> gateway -> CAN -> posix
-# firmware -> simulated drives for dual_arm_13, lcm-logger recording everything. Sourced after
+# firmware -> simulated drives for dual_arm_13, kinsync-lcmrec recording everything. Sourced after
 # tools/hil/lib.sh. Judged by tests/hil/lcm_judge.py from the LCM log and kinsync-buscheck from the
 # candump log; the limits per task are in tests/hil/lcm_limits.json (derivation: docs/rig.md).
 . "$REPO/tests/hil/rig_common.sh"
 REACH_S=15   # static poses first: the reach to the initial grasp
 JUDGE_ARGS=()
+# 50 Hz, not 100: the LCM chain at 100 Hz kept the guest's two CPUs ~80 % busy (firmware, drives,
+# gateway and recorder 40, 40, 40 and 25 % of a CPU), and with the host's steal time the gateway
+# fell up to 0.6 s behind; at 50 Hz about half that (docs/rig.md)
+RIG_RATE_HZ=50
+# the CPU of the LCM publishers (see rig_lcm_task): not CPU 0, which takes the serial ports'
+# interrupts (the console, the image's line): in image_carry its ksoftirqd used 24 s of 140 s,
+# CPU 1's none, and the gateway pinned to CPU 0 fell up to 2.4 s behind
+LCM_CPU=1
 
 task_field() {   # task_field FILE KEY: a top-level field of a task file, numbers joined by commas
   python3 -c 'import json, sys; v = json.load(open(sys.argv[1]))[sys.argv[2]]
@@ -13,17 +21,20 @@ print(",".join(repr(float(x)) for x in v) if isinstance(v, list) else v)' "$1" "
 
 # The pose source: POSE_SOURCE names a function FILE REACH DURATION that starts it (hil_start) and
 # sets POSE_PROC to its name; the task generator by default.
-# The generator would outlive the run by 20 s: the firmware is stopped while poses still flow.
+# The generator would outlive the run by 60 s: the firmware is stopped while poses still flow (the
+# image's teardown, which resets it only after reading its counters and lines, once took 13 s).
 poses_from_taskgen() {
   POSE_PROC=taskgen
-  hil_start taskgen taskset -c 0 chrt -f 47 "$bin/host/taskgen/kinsync-taskgen" --task "$1" --hold "$2" \
-    --duration "$(awk -v d="$3" 'BEGIN { print d + 20 }')"
+  hil_start taskgen taskset -c "$LCM_CPU" chrt -f 47 "$bin/host/taskgen/kinsync-taskgen" --task "$1" --hold "$2" \
+    --duration "$(awk -v d="$3" 'BEGIN { print d + 60 }')"
 }
 
-# rig_lcm_task TASK [FILE]: runs host/tasks/TASK.json (or FILE, a variant of it) end to end and
-# judges it as TASK (limits RIG_LIMITS, extra judge options in the array JUDGE_ARGS).
+# rig_lcm_task TASK [FILE]: runs host/tasks/TASK.json (or FILE, a variant of it) end to end, its
+# planner gain scaled to RIG_RATE_HZ (rate_task), and judges it as TASK (limits RIG_LIMITS, extra
+# judge options in the array JUDGE_ARGS).
 rig_lcm_task() {
-  local task=$1 file=${2:-$REPO/host/tasks/$1.json} start duration
+  local task=$1 file start duration
+  file=$(rate_task "${2:-$REPO/host/tasks/$1.json}") || exit 1
   start=$(task_field "$file" start) || hil_fail "cannot read the start configuration of $file"
   duration=$(task_field "$file" duration) || hil_fail "cannot read the duration of $file"
   # the log goes to the guest's tmpfs while it runs (as candump's does), then to $OUT
@@ -32,13 +43,14 @@ rig_lcm_task() {
   # the head of the chain: below the gateway it starved on a loaded host, gaps of 184 ms, stale
   # poses), the gateway, then the logger (LCM drops what a subscriber has not taken once 30
   # messages wait: a starved logger would lose messages; above the gateway it took 40 % of the
-  # gateway's CPU, and the gateway fell 1.5 s behind on a loaded host)
-  hil_start logger chrt -f 44 lcm-logger -f "$lcmlog"
+  # gateway's CPU, and the gateway fell 1.5 s behind on a loaded host; kinsync-lcmrec, not
+  # lcm-logger: that one lets LCM queue only 30 messages for it, lost when its CPU stopped ~90 ms)
+  hil_start logger chrt -f 44 "$bin/tools/lcmrec/kinsync-lcmrec" "$lcmlog"
   rig_drives "$start"
   # the gateway before the firmware: no backlog of firmware frames, so no burst of LCM messages.
   # LCM publishers stay on one CPU (taskset): loopback delivers a datagram through the sending CPU's
   # queue, so a publisher that migrates between CPUs can have its messages logged out of order.
-  hil_start gateway taskset -c 0 chrt -f 45 "$bin/host/gateway/kinsync-gateway" --can "$CAN" --robot dual_arm_13 --task "$file" --autostart
+  hil_start gateway taskset -c "$LCM_CPU" chrt -f 45 "$bin/host/gateway/kinsync-gateway" --can "$CAN" --robot dual_arm_13 --task "$file" --autostart
   hil_check "gateway up" hil_wait_log gateway 'waiting for FW_STATUS' 20
   rig_fw_up
   local run_s

@@ -28,11 +28,28 @@ SILENT_PERIODS=10
 POSE_TIMEOUT_MS=400
 
 RIG_LIMITS=task   # the group of tracking limits in tests/hil/lcm_limits.json (image_common.sh: image_task)
+# The control rate of the firmware under test: the posix firmware's 100 Hz here; lcm_common.sh
+# halves it (the guest's CPU), image_common.sh takes the image's.
+RIG_RATE_HZ=100
 
-# rig_fw: the posix firmware for dual_arm_13 at 100 Hz.
+# rig_fw: the posix firmware for dual_arm_13 at RIG_RATE_HZ.
 rig_fw() {
-  hil_start fw chrt -f 50 "$FW" --can "$CAN" --robot dual_arm_13 --rate 100 --silent-periods $SILENT_PERIODS \
-    --pose-timeout $POSE_TIMEOUT_MS
+  hil_start fw chrt -f 50 "$FW" --can "$CAN" --robot dual_arm_13 --rate "$RIG_RATE_HZ" \
+    --silent-periods $SILENT_PERIODS --pose-timeout $POSE_TIMEOUT_MS
+}
+
+# rate_task FILE: the task FILE for a planner at RIG_RATE_HZ, written to $OUT/ under its name; prints
+# that path. The planner gain firmware.mu acts per period and was set for 100 Hz: scaled by
+# 100 / rate it keeps the same error time constant (0.5 s).
+rate_task() {
+  python3 - "$1" "$RIG_RATE_HZ" "$OUT/${1##*/}" <<'PY' || hil_fail "cannot write $1 for $RIG_RATE_HZ Hz"
+import json, sys
+src, rate, dst = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+task = json.load(open(src))
+task["firmware"]["mu"] = task["firmware"]["mu"] * 100 / rate
+json.dump(task, open(dst, "w"), indent=1)
+print(dst)
+PY
 }
 
 # The firmware under test, started once the drives run and stopped before them: the posix build

@@ -10,8 +10,8 @@ $(LCMTEST_CLASSES): tests/lcmtypes/DecodeTest.java tests/lcmtypes/Expected.java 
 
 export BUILD
 TESTS += tests/lcmtypes/test_decode.py
-TEST_DEPS += $(LCMTEST_CLASSES) $(LCMTYPES_PY) $(LOGCHECK_JAR)
+TEST_DEPS += $(LCMTEST_CLASSES) $(LCMTYPES_PY) $(LOGCHECK_JAR) $(LCMREC)
 
 .PHONY: test-lcmtypes
-test-lcmtypes: $(LCMTEST_CLASSES) $(LCMTYPES_PY) $(LOGCHECK_JAR)
+test-lcmtypes: $(LCMTEST_CLASSES) $(LCMTYPES_PY) $(LOGCHECK_JAR) $(LCMREC)
 	tests/run-all.sh tests/lcmtypes/test_decode.py

@@ -6,8 +6,10 @@ from the same seed. Then:
 - a log with one value changed by one ulp, and a wrong message count, must make DecodeTest fail;
 - the log checker (tools/spy/logcheck.sh) passes the good log and, on a log with a seq gap, a
   message of the wrong type, a truncated message and a foreign channel, reports exactly those;
+- kinsync-lcmrec (the rig's recorder) refuses bad options (exit 2) and an unwritable log (exit 1);
 - where lo has the LCM multicast route: the same messages published with Python lcm and recorded
-  by lcm-logger pass DecodeTest and the checker too (else this part says it is skipped).
+  by lcm-logger pass DecodeTest and the checker too, and kinsync-lcmrec, recording beside it,
+  writes the same messages in the same order (else this part says it is skipped).
 Runs from the repo root; BUILD (default build) holds the jars and the Python types.
 """
 import json
@@ -22,6 +24,7 @@ BUILD = os.environ.get("BUILD", "build")
 VENV = os.environ.get("KS_VENV") or os.path.join(os.path.expanduser("~"), ".cache", "kinsync", "venv")
 PY = os.path.join(VENV, "bin", "python")
 TYPES = os.path.join(BUILD, "lcmtypes", "python")
+LCMREC = os.path.join(BUILD, "rel", "tools", "lcmrec", "kinsync-lcmrec")
 CP = ":".join(["/usr/share/java/lcm.jar", "/usr/share/java/jchart2d.jar",
                os.path.join(BUILD, "lcmtypes", "kinsync_lcmtypes.jar"), os.path.join(BUILD, "tests", "lcmtypes", "classes")])
 failures = []
@@ -58,6 +61,22 @@ def write_log(path, *args):
     return r.stdout
 
 
+def events_of(path):
+    """(channel, data) of every event of an LCM log but LCM's self-tests, read with the venv's Python lcm."""
+    r = run([PY, "-c", "import lcm, sys\nfor e in lcm.EventLog(sys.argv[1], 'r'):\n"
+                       " if e.channel != 'LCM_SELF_TEST': print(e.channel, e.data.hex())", path])
+    return r.stdout.splitlines() if r.returncode == 0 else None
+
+
+def lcmrec_errors(tmp):
+    for args, code, text in (([], 2, "no log file given"), (["--queue", "0", "x.lcm"], 2, "--queue takes a whole number"),
+                             (["--bogus", "x.lcm"], 2, "unknown option --bogus"),
+                             ([os.path.join(tmp, "no", "such", "dir.lcm")], 1, "cannot write")):
+        r = run([LCMREC, *args])
+        check(f"kinsync-lcmrec {' '.join(args) or '(no arguments)'}: exit {code}, says '{text}'",
+              r.returncode == code and text in r.stderr, r.stderr)
+
+
 def live_part(tmp):
     route = run(["ip", "-o", "route", "get", "239.255.76.67"]).stdout
     if " dev lo " not in route:
@@ -66,6 +85,11 @@ def live_part(tmp):
         return
     url = f"udpm://239.255.76.67:{20000 + os.getpid() % 20000}?ttl=0"  # a port of our own
     log = os.path.join(tmp, "live.lcm")
+    rec_log = os.path.join(tmp, "live_lcmrec.lcm")
+    # the recorder first: each LCM subscriber publishes LCM_SELF_TEST once as it starts, and
+    # lcm-logger's log must hold publish.py's messages only
+    rec = subprocess.Popen([LCMREC, "--lcm-url", url, rec_log], stderr=subprocess.PIPE, text=True)
+    time.sleep(0.5)
     logger = subprocess.Popen(["lcm-logger", "-q", "-f", "--lcm-url=" + url, log], stdout=subprocess.DEVNULL)
     try:
         time.sleep(1.0)
@@ -75,6 +99,13 @@ def live_part(tmp):
     finally:
         logger.send_signal(signal.SIGINT)
         logger.wait(timeout=10)
+        rec.send_signal(signal.SIGTERM)
+        rec_err = rec.communicate(timeout=10)[1]
+    check("kinsync-lcmrec stops on SIGTERM, exit 0, with its count", rec.returncode == 0 and " messages in " in rec_err,
+          rec_err)
+    same = events_of(rec_log) == events_of(log)
+    check("kinsync-lcmrec recorded what lcm-logger did, in order", same and len(events_of(log)) > 0,
+          f"lcmrec {len(events_of(rec_log))} events, lcm-logger {len(events_of(log))}")
     rc, out = decode_test(log)
     check("DecodeTest passes a log recorded by lcm-logger", rc == 0, out)
     rc, out, _ = logcheck(log, tmp)
@@ -108,6 +139,7 @@ def main():
               f"{out}\nexpected {expect}")
         rc, out, _ = logcheck(os.path.join(tmp, "none.lcm"), tmp)
         check("logcheck exits 2 on a missing log", rc == 2 and "cannot read" in out, out)
+        lcmrec_errors(tmp)
         live_part(tmp)
     print(f"test_decode: {len(failures)} failed" if failures else "test_decode: all passed")
     return 1 if failures else 0

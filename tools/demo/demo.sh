@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # make demo: the carry task end to end on the rig -- task generator -> LCM -> gateway -> CAN ->
-# firmware -> simulated drives, everything logged by lcm-logger -- then the report from that log.
+# firmware -> simulated drives, everything logged by kinsync-lcmrec -- then the report from that log.
 # Runs directly on vcan0 where this machine has SocketCAN and a vcan0; else in the rig's QEMU
 # guest (tools/hil/run). Opens nothing: prints the report's path.
 set -euo pipefail
@@ -34,5 +34,5 @@ else
 fi
 echo "demo: report from $out/lcm_carry/run.lcmlog"
 /usr/bin/python3 tools/report/rig_report.py "$out/lcm_carry/run.lcmlog" "$report" --build "$build" \
-  --title "kinsync demo: the carry task on the rig (dual_arm_13, 100 Hz)"
+  --title "kinsync demo: the carry task on the rig (dual_arm_13, 50 Hz)"
 echo "demo: done in $(( $(date +%s) - t0 )) s; open $report/index.html (numbers: $report/summary.json)"

@@ -42,6 +42,11 @@ setup() {
   # the MCU image's QEMU monitor (tools/hil/image.py): raw, without echo, and read for the whole
   # boot into its log, so no scenario meets an echo loop or a tty full of unread answers
   if [ -n "${HIL_IMAGE_MONITOR:-}" ]; then
+    # the image's line is a virtio console (hvc0)
+    modprobe virtio_console 2>/dev/null
+    local i
+    for ((i = 0; i < 50; i++)); do [ -e "$HIL_IMAGE_TTY" ] && break; sleep 0.1; done
+    [ -e "$HIL_IMAGE_TTY" ] || { echo "no $HIL_IMAGE_TTY for the MCU image (virtio_console)"; return 1; }
     stty -F "$HIL_IMAGE_MONITOR" raw -echo || return 1
     cat "$HIL_IMAGE_MONITOR" >"${HIL_IMAGE_LOG%/*}/monitor.log" 2>&1 &
   fi

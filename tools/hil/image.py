@@ -1,8 +1,10 @@
 """The MCU image on the rig's host: tools/hil/run --image ELF runs it in qemu-system-arm
 (netduinoplus2, an STM32F405) for the whole guest, and hands the guest two serial ports:
 
-    /dev/ttyS1  the image's USART1 (SLCAN: the scenarios' slcand makes it slcan0)
-    /dev/ttyS2  that QEMU's monitor (a scenario writes "system_reset" to reset the board)
+    /dev/hvc0   the image's USART1 (SLCAN: the scenarios' slcand makes it slcan0), a virtio
+                console: whole buffers per transfer, where a 16550 costs the TCG guest an emulated
+                port access per byte (docs/rig.md)
+    /dev/ttyS1  that QEMU's monitor (a scenario writes "system_reset" to reset the board)
 
 Everything the image sends on USART1 is also logged to OUT/image/usart1.log, which the guest reads
 through the shared OUT folder. See docs/rig.md, "The MCU image in the rig".
@@ -16,8 +18,8 @@ import subprocess
 import tempfile
 import time
 
-GUEST_TTY = "/dev/ttyS1"       # the guest's first serial port after vng's console (ttyS0)
-GUEST_MONITOR = "/dev/ttyS2"
+GUEST_TTY = "/dev/hvc0"        # the guest's only virtio console
+GUEST_MONITOR = "/dev/ttyS1"   # the guest's first serial port after vng's console (ttyS0)
 
 
 class ImageError(Exception):
@@ -65,7 +67,8 @@ class McuImage:
             time.sleep(0.1)
         else:
             raise ImageError(f"qemu-system-arm made no sockets in 10 s: see {self.dir}/qemu.log")
-        opts = (f"-chardev socket,id=image,path={self.usart1} -device isa-serial,chardev=image "
+        opts = (f"-device virtio-serial-pci,id=imageser -chardev socket,id=image,path={self.usart1} "
+                f"-device virtconsole,bus=imageser.0,chardev=image "
                 f"-chardev socket,id=imagemon,path={self.monitor} -device isa-serial,chardev=imagemon")
         env = {"HIL_IMAGE_TTY": GUEST_TTY, "HIL_IMAGE_MONITOR": GUEST_MONITOR, "HIL_IMAGE_LOG": self.log}
         return opts, env
