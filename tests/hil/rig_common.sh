@@ -40,13 +40,15 @@ rig_fw() {
 
 # rate_task FILE: the task FILE for a planner at RIG_RATE_HZ, written to $OUT/ under its name; prints
 # that path. The planner gain firmware.mu acts per period and was set for 100 Hz: scaled by
-# 100 / rate it keeps the same error time constant (0.5 s).
+# 100 / rate it keeps the same error time constant (0.5 s). No more poses than periods: the image's
+# 10 Hz took a third of its 30 Hz poses, and the rest filled its serial line (docs/rig.md).
 rate_task() {
   python3 - "$1" "$RIG_RATE_HZ" "$OUT/${1##*/}" <<'PY' || hil_fail "cannot write $1 for $RIG_RATE_HZ Hz"
 import json, sys
 src, rate, dst = sys.argv[1], int(sys.argv[2]), sys.argv[3]
 task = json.load(open(src))
 task["firmware"]["mu"] = task["firmware"]["mu"] * 100 / rate
+task["pose_rate"] = min(task["pose_rate"], rate)
 json.dump(task, open(dst, "w"), indent=1)
 print(dst)
 PY

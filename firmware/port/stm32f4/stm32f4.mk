@@ -23,12 +23,13 @@ FW_RATE_HZ ?= 100
 # The rig's image: QEMU takes about 45 us per byte it hands USART1 (one byte per main-loop round,
 # about 22 kB/s), and a SYNC to the last drive's feedback takes 18 to 40 ms through the rig: 10 Hz,
 # planning at 85 % of the period, not 60 % (docs/stm32f4.md). A drive is silent after 10 periods
-# without feedback, as in the posix rig (tests/hil/rig_common.sh). Poses are stale after 500 ms,
-# not 200: on a loaded host that serial line lagged by 60-146 ms for seconds at a time.
+# without feedback, as in the posix rig (tests/hil/rig_common.sh). Poses are stale after 1000 ms
+# (the gateway's own limit), not 200: on a loaded host that serial line lagged by 60-146 ms for
+# seconds at a time, and the image held on stale poses with 500 ms in 3 of 5 runs (docs/stm32f4.md).
 FW_QEMU_RATE_HZ ?= 10
 FW_QEMU_DEADLINE_PCT ?= 85
 FW_QEMU_SILENT_PERIODS ?= 10
-FW_QEMU_POSE_TIMEOUT_MS ?= 500
+FW_QEMU_POSE_TIMEOUT_MS ?= 1000
 FW_MAIN_FLAGS := -DKS_HSE_HZ=$(HSE_HZ)u -DKS_RATE_HZ=$(FW_RATE_HZ)u
 FW_QEMU_MAIN_FLAGS := -DKS_RATE_HZ=$(FW_QEMU_RATE_HZ)u -DKS_DEADLINE_PERCENT=$(FW_QEMU_DEADLINE_PCT)u \
                       -DKS_SILENT_PERIODS=$(FW_QEMU_SILENT_PERIODS)u -DKS_POSE_TIMEOUT_MS=$(FW_QEMU_POSE_TIMEOUT_MS)u
