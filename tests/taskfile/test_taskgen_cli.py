@@ -13,11 +13,14 @@ import sys
 import tempfile
 import time
 
+
 BUILD = os.environ.get("BUILD", "build")
 TASKGEN = os.path.join(BUILD, "rel", "host", "taskgen", "kinsync-taskgen")
 CARRY = "host/tasks/carry.json"
 sys.dont_write_bytecode = True  # leave no __pycache__ in tools/report
 sys.path.insert(0, "tools/report")
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from lcm_route import lo_has_route  # noqa: E402
 results = []
 
 
@@ -68,15 +71,6 @@ def lcm_cannot_start():
           "LCM needs a multicast route on lo" in last and "ip link set lo multicast on" in last and
           "ip route add 224.0.0.0/4 dev lo" in last)
     check("no multicast route (fresh network namespace): exit 1, the route and both commands named", ok, p.stderr)
-
-
-def lo_has_route():
-    with open("/proc/net/route") as f:
-        for line in f.readlines()[1:]:
-            c = line.split()
-            if c[0] == "lo" and int(c[1], 16) == 0xE0 and int(c[7], 16) == 0xF0:  # 224.0.0.0/4, little-endian hex
-                return True
-    return False
 
 
 def recorded_run(tmp):

@@ -14,12 +14,15 @@ import sys
 import tempfile
 import time
 
+
 BUILD = os.environ.get("BUILD", "build")
 VISION = os.path.join(BUILD, "rel", "host", "vision", "kinsync-vision")
 CAMERA = "host/vision/cameras/synthetic.yaml"
 CARRY = "host/tasks/carry.json"
 sys.dont_write_bytecode = True  # leave no __pycache__ in tools/report
 sys.path.insert(0, "tools/report")
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from lcm_route import lo_has_route  # noqa: E402
 results = []
 
 
@@ -102,15 +105,6 @@ def bad_options():
         expect(" ".join(args), args, 2, "kinsync-vision: " + msg)
     env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
     expect("--show without a display", ["--show"], 2, "--show needs a display ($DISPLAY is not set)", env=env)
-
-
-def lo_has_route():
-    with open("/proc/net/route") as f:
-        for line in f.readlines()[1:]:
-            c = line.split()
-            if c[0] == "lo" and int(c[1], 16) == 0xE0 and int(c[7], 16) == 0xF0:  # 224.0.0.0/4, little-endian hex
-                return True
-    return False
 
 
 def recorded_run(tmp):
