@@ -155,13 +155,14 @@ int run(const ks::vision::Options &o)
             }
         }
         if (now >= next_status) {
-            std::fprintf(stderr, "%s\n", status.take(double(now - last_status) * 1e-6).c_str());
+            std::fprintf(stderr, "%s\n", status.take(double(now - last_status) * 1e-6, source->skipped()).c_str());
             last_status = now;
             next_status = now + 1000000;
         }
     }
-    std::fprintf(stderr, "%s: stopping after %lld frames: %lld without an object, %lld poses flagged, %lld frames unsolved\n", kProg,
-                 (long long)status.frames, (long long)status.no_object, (long long)status.flagged, (long long)status.unsolved);
+    std::fprintf(stderr, "%s: stopping after %lld frames: %lld without an object, %lld poses flagged, %lld frames unsolved, %lld skipped (late)\n",
+                 kProg, (long long)status.frames, (long long)status.no_object, (long long)status.flagged, (long long)status.unsolved,
+                 (long long)source->skipped());
     return 0;
 }
 

@@ -22,6 +22,7 @@ public:
 
     bool next(Frame &out) override
     {
+        if (run_.realtime && t0_ >= 0) skip_late();
         for (;; k_++) {
             const double t = double(k_) / run_.rate_hz;
             if (t >= run_.duration_s) return false;
@@ -36,15 +37,23 @@ public:
         }
     }
     std::string describe() const override { return "synthetic camera"; }
+    int64_t skipped() const override { return skipped_; }
 
 private:
     bool dropped(double t) const
     {
         return std::any_of(run_.dropouts.begin(), run_.dropouts.end(), [t](const auto &d) { return t >= d.first && t < d.second; });
     }
+    // A consumer slower than the rate gets the newest frame due, as from a real camera's driver,
+    // not every frame late: the ones it missed are skipped (not drop-outs: those were never taken).
+    void skip_late()
+    {
+        const auto due = int64_t(double(mono_us() - t0_) * 1e-6 * run_.rate_hz);  // the newest frame taken by now
+        for (; k_ < due; k_++) skipped_ += !dropped(double(k_) / run_.rate_hz);
+    }
     SyntheticCamera cam_;
     SyntheticRun run_;
-    int64_t k_ = 0, t0_ = -1;
+    int64_t k_ = 0, t0_ = -1, skipped_ = 0;
 };
 
 // Paces frames of a file or folder at a rate, stamped when each is handed out.

@@ -19,6 +19,8 @@ public:
     // (then why() says so).
     virtual bool next(Frame &out) = 0;
     virtual std::string why() const { return ""; }
+    // Frames the camera took that the caller was too slow to get (the synthetic camera counts them).
+    virtual int64_t skipped() const { return 0; }
     virtual std::string describe() const = 0;
 };
 

@@ -21,7 +21,7 @@ void StatusLine::frame(int64_t latency_us, const DetectStats &stats, size_t dete
     unsolved += stats.unsolved;
 }
 
-std::string StatusLine::take(double period_s)
+std::string StatusLine::take(double period_s, int64_t skipped_total)
 {
     double med = 0, max = 0;
     if (!latency_.empty()) {
@@ -32,9 +32,11 @@ std::string StatusLine::take(double period_s)
     char b[320];
     std::snprintf(b, sizeof b,
                   "kinsync-vision: %.1f fps | latency %.1f ms median, %.1f max | object frames seen %.2f of %zu per image | "
-                  "no object %lld | rejects: jumps %lld, unsolved %lld | tracked %lld of %lld",
+                  "no object %lld | rejects: jumps %lld, unsolved %lld | tracked %lld of %lld | skipped (late) %lld",
                   double(n_) / period_s, med, max, n_ ? double(dets_) / double(n_) : 0.0, n_frames_, (long long)none_,
-                  (long long)flagged_, (long long)unsolved_, (long long)tracked_, (long long)n_);
+                  (long long)flagged_, (long long)unsolved_, (long long)tracked_, (long long)n_,
+                  (long long)(skipped_total - skipped_before_));
+    skipped_before_ = skipped_total;
     latency_.clear();
     n_ = dets_ = none_ = flagged_ = unsolved_ = tracked_ = 0;
     return b;
