@@ -34,7 +34,7 @@ struct GatewayConfig {
     int64_t status_period_us = 1000000;  // the stderr status line
     int64_t event_interval_us = 1000000; // at most one gateway FAULTS event per kind in this time
     int64_t autostart_retry_us = 1000000;
-    int64_t flow_us = 200000;            // "poses flow": every EE's frame forwarded within this time
+    int64_t flow_us = 200000;            // "poses flow": every EE's frame forwarded within this time (--pose-timeout)
     int64_t flow_settle_us = 1000000;    // ... and without a longer gap for this long (a starting camera stutters)
 };
 

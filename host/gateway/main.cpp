@@ -72,6 +72,7 @@ int main(int argc, char **argv)
     ks::gw::GatewayConfig cfg;
     cfg.robot = o.robot;
     cfg.autostart = o.autostart;
+    cfg.flow_us = int64_t(o.pose_timeout_ms) * 1000;
     try {
         // a bare name (carry) is a shipped task: host/tasks/carry.json
         const bool name = o.task.find('/') == std::string::npos && o.task.size() > 0 &&

@@ -1,5 +1,7 @@
 #include "options.hpp"
 
+#include <cstdlib>
+
 #include "ks_robots.h"
 
 namespace ks::gw {
@@ -17,7 +19,8 @@ std::string robot_names()
 
 std::string usage_text()
 {
-    return "usage: kinsync-gateway --can IF --robot NAME --task FILE [--lcm URL] [--autostart] [--help]\n"
+    return "usage: kinsync-gateway --can IF --robot NAME --task FILE [--lcm URL] [--autostart] [--pose-timeout MS]\n"
+           "                      [--help]\n"
            "Joins LCM and the kinsync CAN bus: uploads the task's grasps and planner settings to the firmware,\n"
            "forwards OBJECT_POSES and COMMAND to it, and publishes PLANNER_STATUS, JOINT_STATE, EE_STATE and\n"
            "FAULTS from its telemetry and the drives' PDOs. Every input is checked; rejects are counted and\n"
@@ -29,6 +32,9 @@ std::string usage_text()
            "                is the shipped host/tasks/carry.json)\n"
            "  --lcm URL     LCM URL (default: $LCM_DEFAULT_URL, else udpm://239.255.76.67:7667?ttl=0)\n"
            "  --autostart   send start once the firmware holds the task and poses flow\n"
+           "  --pose-timeout MS\n"
+           "                the firmware's pose timeout (its --pose-timeout; default 200, 1..10000): poses\n"
+           "                flow for --autostart while no gap between them is longer\n"
            "  --help        this text\n"
            "\n"
            "Exit status: 0 after SIGINT or SIGTERM; 1 when CAN or LCM cannot start or the bus fails; 2 for bad\n"
@@ -45,6 +51,17 @@ bool parse_options(int argc, const char *const *argv, Options &o, std::string &e
         }
         if (opt == "--autostart") {
             o.autostart = true;
+            continue;
+        }
+        if (opt == "--pose-timeout") {
+            const char *v = a + 1 < argc ? argv[++a] : "";
+            char *end;
+            const long ms = std::strtol(v, &end, 10);
+            if (!*v || *end || ms < 1 || ms > 10000) {
+                err = "--pose-timeout takes a whole number of ms from 1 to 10000, not '" + std::string(v) + "'";
+                return false;
+            }
+            o.pose_timeout_ms = int(ms);
             continue;
         }
         std::string *value = opt == "--can" ? &o.can : opt == "--robot" ? &o.robot_name : opt == "--task" ? &o.task

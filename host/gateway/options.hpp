@@ -13,6 +13,7 @@ struct Options {
     std::string can, robot_name, task, lcm_url;
     const ks_model *robot = nullptr;
     bool autostart = false, help = false;
+    int pose_timeout_ms = 200;  // the firmware's --pose-timeout: --autostart's "poses flow" allows no longer gap
 };
 
 // The --help text.

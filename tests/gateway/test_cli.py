@@ -52,6 +52,9 @@ def main():
         (BAD_USAGE, "option --can needs a value", ["--robot", "dual_arm_13", "--task", TASK, "--can"]),
         (BAD_USAGE, "option --task needs a value", ["--can", "vcan0", "--robot", "dual_arm_13", "--task", ""]),
         (BAD_USAGE, "option --lcm needs a value", ok + ["--lcm"]),
+        (BAD_USAGE, "--pose-timeout takes a whole number of ms from 1 to 10000, not ''", ok + ["--pose-timeout"]),
+        (BAD_USAGE, "--pose-timeout takes a whole number of ms from 1 to 10000, not '0'", ok + ["--pose-timeout", "0"]),
+        (BAD_USAGE, "--pose-timeout takes a whole number of ms from 1 to 10000, not '400ms'", ok + ["--pose-timeout", "400ms"]),
         (BAD_USAGE, "unknown robot 'nosuch' (robots: dual_arm_13 three_arm_15)", ["--can", "vcan0", "--robot", "nosuch", "--task", TASK]),
         (BAD_TASK, f"{none}: cannot read", ["--can", "vcan0", "--robot", "dual_arm_13", "--task", none]),
         (BAD_TASK, f"{bad_mu}: firmware.mu: expected a gain mu in (0, 1), got 2", ["--can", "vcan0", "--robot", "dual_arm_13", "--task", bad_mu]),
@@ -69,6 +72,7 @@ def main():
         cases += [
             (RUNTIME, "cannot open a CAN socket", ok),
             (RUNTIME, "this kernel has no CAN support; run inside the rig (make hil)", ok + ["--autostart"]),
+            (RUNTIME, "this kernel has no CAN support", ok + ["--pose-timeout", "400"]),
             (RUNTIME, "this kernel has no CAN support", ["--can", "can0", "--robot", "dual_arm_13", "--task", "carry", "--lcm", "udpm://239.255.76.67:7667?ttl=0"]),
         ]
     fails = []
@@ -90,9 +94,10 @@ def main():
             fails.append(f"{what}: {'; '.join(problems)} (stderr: {r.stderr.strip()!r})")
     for h in ("--help", "-h"):
         r = subprocess.run([BIN, h], capture_output=True, text=True, timeout=10)
-        need = [f"usage: {PROG} --can IF --robot NAME --task FILE [--lcm URL] [--autostart] [--help]",
+        need = [f"usage: {PROG} --can IF --robot NAME --task FILE [--lcm URL] [--autostart] [--pose-timeout MS]",
                 "dual_arm_13 three_arm_15", "Exit status: 0"]
         need += [f"\n  {o} " for o in ("--can", "--robot", "--task", "--lcm", "--autostart", "--help")]
+        need += ["\n  --pose-timeout MS\n"]
         missing = [n for n in need if n not in r.stdout]
         if r.returncode != 0 or r.stderr or missing:
             fails.append(f"{PROG} {h}: exit {r.returncode}, stderr {r.stderr!r}, missing {missing}")

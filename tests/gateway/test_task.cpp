@@ -237,6 +237,29 @@ void test_autostart(void **)
     assert_int_equal(starts(cap2), 0);
 }
 
+// Poses at 5 Hz: gaps of 200 ms and more never flow for the default 200 ms (the firmware's default
+// pose timeout would hold on them too); with flow_us = 400 ms (--pose-timeout 400) they do.
+void test_autostart_slow_camera(void **)
+{
+    for (const int64_t flow_us : {int64_t(200000), int64_t(400000)}) {
+        gwt::Capture cap;
+        ks::gw::GatewayConfig cfg = gwt::config(true);
+        cfg.flow_us = flow_us;
+        ks::gw::Gateway g(cfg, cap.io());
+        g.on_can(gwt::status_frame(KS_LINK_STATE_READY, false, 0), T0);
+        g.on_can(gwt::status_frame(KS_LINK_STATE_READY, true, 10000), T0 + 10000);
+        int32_t seq = 1;
+        for (int64_t t = T0 + 11000; t < T0 + 2500000; t += 201000) {
+            both_frames(g, seq++, t);
+            g.tick(t);
+        }
+        if (flow_us == 400000)
+            assert_true(starts(cap) >= 1);  // (and again each second: the test's firmware never runs)
+        else
+            assert_int_equal(starts(cap), 0);
+    }
+}
+
 void test_commands(void **)
 {
     gwt::Capture cap;
@@ -312,7 +335,8 @@ int main()
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_setup_frames_decode_to_the_task), cmocka_unit_test(test_unsendable_task),
         cmocka_unit_test(test_when_the_task_is_sent),           cmocka_unit_test(test_tx_queue_keeps_order),
-        cmocka_unit_test(test_autostart),                       cmocka_unit_test(test_commands),
+        cmocka_unit_test(test_autostart),                       cmocka_unit_test(test_autostart_slow_camera),
+        cmocka_unit_test(test_commands),
         cmocka_unit_test(test_multicast_route),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);

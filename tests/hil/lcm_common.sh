@@ -50,7 +50,8 @@ rig_lcm_task() {
   # the gateway before the firmware: no backlog of firmware frames, so no burst of LCM messages.
   # LCM publishers stay on one CPU (taskset): loopback delivers a datagram through the sending CPU's
   # queue, so a publisher that migrates between CPUs can have its messages logged out of order.
-  hil_start gateway taskset -c "$LCM_CPU" chrt -f 45 "$bin/host/gateway/kinsync-gateway" --can "$CAN" --robot dual_arm_13 --task "$file" --autostart
+  hil_start gateway taskset -c "$LCM_CPU" chrt -f 45 "$bin/host/gateway/kinsync-gateway" --can "$CAN" --robot dual_arm_13 --task "$file" --autostart \
+    --pose-timeout "$POSE_TIMEOUT_MS"
   hil_check "gateway up" hil_wait_log gateway 'waiting for FW_STATUS' 20
   rig_fw_up
   local run_s
@@ -59,6 +60,7 @@ rig_lcm_task() {
   sleep "$run_s"
   rig_fw_down
   hil_stop "$POSE_PROC" 5
+  hil_result pose_source_last_lines "$(tail -n 2 "$(hil_log "$POSE_PROC")" | tr "\n" ";")"
   hil_stop gateway 5
   hil_stop drives 5
   sleep 0.5   # the logger writes the last messages

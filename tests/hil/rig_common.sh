@@ -24,7 +24,8 @@ rig_drives() {
 SILENT_PERIODS=10
 # Poses are stale after this long (the firmware's default is 200 ms): on these shared machines other
 # tenants' load stalled the guest's gateway for 150 to 370 ms at a time while the generator kept
-# publishing on time (docs/rig.md). A camera drop-out of 0.5 s still holds.
+# publishing on time (docs/rig.md). A camera drop-out of 0.5 s still holds. The gateway gets it too
+# (its --autostart waits for poses without longer gaps).
 POSE_TIMEOUT_MS=400
 
 RIG_LIMITS=task   # the group of tracking limits in tests/hil/lcm_limits.json (image_common.sh: image_task)
