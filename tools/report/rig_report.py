@@ -5,7 +5,8 @@ table; one HTML page and summary.json.
 
 usage: rig_report.py LOG OUT_DIR [--build BUILD] [--title TEXT]
 Works on lcm-logger logs, recorded live or from a log replayed with lcm-logplayer.
-Time 0 is the start of the object motion (targets start moving), else the first RUN period.
+Time 0 is the start of the object motion (targets start moving; under kinsync-vision's synthetic
+camera, its true poses start moving), else the first RUN period.
 """
 import argparse
 import json
@@ -42,12 +43,12 @@ def plot_gains_states(t, log, n_e, msgs, t0, out_dir):
 
 
 def vision_series(msgs, t0):
-    """Per OBJECT_POSES message of kinsync-vision: time (s), latency (ms: publish - capture), and its
+    """Per OBJECT_POSES message of kinsync-vision: log time (s), latency (ms: publish - capture), and its
     frame 0's position (mm) and rotation (deg) error against the synthetic camera's truth of the same
     capture; None without vision messages."""
     truth = {m.frames[0].stamp_us: m.frames[0] for _, m in msgs["VISION_TRUTH"] if m.n_frames}
     rows = []
-    for _, m in msgs["OBJECT_POSES"]:
+    for u, m in msgs["OBJECT_POSES"]:
         if m.source != "vision" or not m.n_frames:
             continue
         f = m.frames[0]
@@ -57,7 +58,7 @@ def vision_series(msgs, t0):
             pos = np.linalg.norm(np.array(f.position) - np.array(tr.position)) * 1e3
             dot = abs(float(np.dot(f.orientation, tr.orientation)))
             rot = np.degrees(2 * np.arccos(min(1.0, dot)))
-        rows.append(((f.stamp_us - t0) * 1e-6, (m.utime - f.stamp_us) * 1e-3, pos, rot))
+        rows.append(((u - t0) * 1e-6, (m.utime - f.stamp_us) * 1e-3, pos, rot))
     return np.array(rows) if rows else None
 
 

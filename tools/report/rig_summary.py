@@ -4,7 +4,8 @@ tracking errors per EE at the end of the reach and during the task, messages per
 undecodable, out of order), faults.
 
 usage: rig_summary.py LOG [--build BUILD] [--json FILE]
-Time 0 is the start of the object motion (targets start moving), else the first RUN period.
+Time 0 is the start of the object motion (targets start moving; under kinsync-vision's synthetic
+camera, its true poses start moving), else the first RUN period.
 """
 import argparse
 import json
@@ -70,9 +71,25 @@ def columns(msgs):
     return log, n_e
 
 
-def time_zero(log):
+def truth_motion_start(msgs):
+    """The log time of the synthetic camera's last frame before its object frame 0 first moved (None
+    without VISION_TRUTH, or if it never moved): vision's noise moves its targets from the start."""
+    truth = [(u, m.frames[0]) for u, m in msgs["VISION_TRUTH"] if m.n_frames]
+    first = truth[0][1] if truth else None
+    for (u, _), (_, f) in zip(truth, truth[1:]):
+        moved = np.abs(np.array(f.position) - np.array(first.position)).max() > 1e-9 or \
+            np.abs(np.array(f.orientation) - np.array(first.orientation)).max() > 1e-9
+        if moved:
+            return float(u)
+    return None
+
+
+def time_zero(log, msgs):
+    start = truth_motion_start(msgs)
+    if start is not None:
+        return start, "motion"
     moving = np.flatnonzero(log["moving"] > 0)
-    if len(moving):
+    if len(moving) and not msgs["VISION_TRUTH"]:
         return log["utime"][moving[0]], "motion"
     run = np.flatnonzero(log["run"] > 0)
     return (log["utime"][run[0]] if len(run) else log["utime"][0]), "first RUN"
@@ -94,7 +111,7 @@ def summarize(path, build):
     """(summary dict, panel array, EE count, time 0 in us, messages) of the log at path."""
     msgs, stats, other = decode(path, build)
     log, n_e = columns(msgs)
-    t0, zero = time_zero(log)
+    t0, zero = time_zero(log, msgs)
     t = (log["utime"] - t0) * 1e-6
     reach_end = (t < 0) & (t >= -0.5) & (log["run"] > 0)  # the last half second before the motion
     summary = {
