@@ -123,6 +123,7 @@ int run(const ks::vision::Options &o)
             if (!source->why().empty()) return fail(1, source->why());
             break;
         }
+        if (g_stop) break;  // the signal cut the synthetic camera's wait short: that frame is not taken yet
         DetectStats stats;
         std::vector<Detection> dets;
         try {
