@@ -4,6 +4,7 @@
 
 extern "C" {
 #include "ks_kin.h"
+#include "ks_targets.h"
 }
 
 namespace ks::gw {
@@ -21,6 +22,48 @@ Eigen::Isometry3d iso_of(const ks_frame &f)
 void put3(std::vector<std::vector<double>> &rows, size_t i, const Eigen::Vector3d &v)
 {
     rows[i] = {v.x(), v.y(), v.z()};
+}
+
+ks_frame frame_of(const Eigen::Isometry3d &x)
+{
+    ks_frame f;
+    Eigen::Map<Eigen::Matrix<float, 3, 3, Eigen::RowMajor>>(f.r) = x.linear().cast<float>();
+    Eigen::Map<Eigen::Vector3f>(f.p) = x.translation().cast<float>();
+    return f;
+}
+
+ks_stamped_pose stamped_of(const StampedPose &s)
+{
+    ks_stamped_pose p;
+    const Eigen::Vector3d rv = rotvec_of(s.pose.linear());
+    for (int i = 0; i < 3; i++) {
+        p.pose.p[i] = static_cast<float>(s.pose.translation()[i]);
+        p.pose.rv[i] = static_cast<float>(rv[i]);
+    }
+    p.stamp_us = static_cast<uint32_t>(s.stamp_us);  // the firmware's 32-bit clock: differences wrap alike
+    return p;
+}
+
+// The EE's target at host time t by the firmware's own rule (ks_targets_at: its frame's two newest
+// poses extrapolated at constant velocity, times the grasp), so its error is the planner's.
+Eigen::Isometry3d target_at(const FrameTrack &tr, const Grasp &g, int64_t t)
+{
+    ks_task task{};
+    task.n_ees = 1;
+    task.grasp[0] = frame_of(g.offset);
+    ks_frame_track track{};
+    track.p[0] = stamped_of(tr.before);
+    track.p[1] = stamped_of(tr.newest);
+    track.count = static_cast<uint8_t>(tr.n == 2 && tr.newest.stamp_us > tr.before.stamp_us ? 2 : 1);
+    const ks_targets_limits no_limits{INT32_MAX, INFINITY, INFINITY};  // the firmware judges staleness and jumps
+    ks_target out;
+    uint8_t bad;
+    ks_targets_at(&task, &track, &no_limits, static_cast<uint32_t>(t), 0, &out, &bad);
+    Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+    const Eigen::Vector3d rv = Eigen::Map<const Eigen::Vector3f>(out.now.rv).cast<double>();
+    if (rv.norm() > 0) x.linear() = Eigen::AngleAxisd(rv.norm(), rv.normalized()).toRotationMatrix();
+    x.translation() = Eigen::Map<const Eigen::Vector3f>(out.now.p).cast<double>();
+    return x;
 }
 
 }  // namespace
@@ -71,15 +114,15 @@ kinsync::ks_ee_state_t EePeriod::update(const std::vector<double> &q, int64_t t,
         if (g.frame < 0 || static_cast<size_t>(g.frame) >= frames.size()) continue;
         const FrameTrack &tr = frames[static_cast<size_t>(g.frame)];
         if (tr.n == 0) continue;
-        const Eigen::Isometry3d target = tr.newest.pose * g.offset;
+        const Eigen::Isometry3d target = target_at(tr, g, t);
         put3(s.target_position, i, target.translation());
         put3(s.target_rotvec, i, rotvec_of(target.linear()));
         s.pos_error[i] = (target.translation() - ee[i].translation()).norm();
         s.rot_error[i] = Eigen::AngleAxisd(target.linear().transpose() * ee[i].linear()).angle();
         s.target_velocity[i].assign(6, 0.0);
         if (tr.n == 2 && tr.newest.stamp_us > tr.before.stamp_us) {
-            const Eigen::Isometry3d before = tr.before.pose * g.offset;
-            const auto v = twist_between(before, target, static_cast<double>(tr.newest.stamp_us - tr.before.stamp_us) * 1e-6);
+            const auto v = twist_between(tr.before.pose * g.offset, tr.newest.pose * g.offset,
+                                         static_cast<double>(tr.newest.stamp_us - tr.before.stamp_us) * 1e-6);
             s.target_velocity[i].assign(v.data(), v.data() + 6);
         }
     }

@@ -1,7 +1,8 @@
 // EE_STATE of one period: each EE's pose by forward kinematics (ks_fk) of the drives' positions, its
-// target = newest valid object pose of its frame * grasp offset (docs/firmware.md#targets, without the
-// extrapolation), the errors between them, and velocities: the EE's from its poses of successive
-// periods, the target's from the two newest poses of its object frame (over their stamps).
+// target at the period's instant by the firmware's rule (docs/firmware.md#targets: the two newest
+// valid poses of its frame extrapolated, times the grasp offset; the firmware's ks_targets_at), the
+// errors between them, and velocities: the EE's from its poses of successive periods, the target's
+// from the two newest poses of its object frame (over their stamps).
 // Target fields, errors and the target velocity are NaN until the EE's object frame has a pose; the
 // target velocity is 0 while it has one, the EE velocity 0 in the first period.
 #pragma once

@@ -1,8 +1,10 @@
 # host/gateway: kinsync-gateway, LCM <-> CAN bus (docs/gateway.md), rel variant.
 # GATEWAY_CORE_SRC is the transport-free core (tests/gateway links it in the san variant);
-# GATEWAY_LIB_SRC adds what it reuses: task files, host-link and joint-bus codecs, FK, robot tables.
+# GATEWAY_LIB_SRC adds what it reuses: task files, host-link and joint-bus codecs, FK, the firmware's
+# target rule (EE_STATE), robot tables.
 GATEWAY_CORE_SRC := $(filter-out host/gateway/main.cpp,$(wildcard host/gateway/*.cpp))
-GATEWAY_LIB_SRC = $(GATEWAY_CORE_SRC) $(TASK_SRC) $(LINK_SRC) $(BUS_SRC) firmware/canopen/ks_cia402.c $(CORE_SRC) $(ROBOT_C)
+GATEWAY_LIB_SRC = $(GATEWAY_CORE_SRC) $(TASK_SRC) $(LINK_SRC) $(BUS_SRC) firmware/canopen/ks_cia402.c firmware/app/ks_targets.c \
+                  $(CORE_SRC) $(ROBOT_C)
 GATEWAY := $(BUILD)/rel/host/gateway/kinsync-gateway
 # the generated LCM C++ headers as system headers: -Werror is for our code
 GATEWAY_INCLUDES := -Ihost/gateway -Ihost/common -Ifirmware/port/posix -isystem $(LCMTYPES_DIR)/cpp

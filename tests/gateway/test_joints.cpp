@@ -193,20 +193,23 @@ void test_ee_state(void **)
             assert_true((pos - k.ee[i].translation()).norm() < 2e-6);
             const Eigen::Matrix3d r = Eigen::AngleAxisd(rv.norm(), rv.normalized()).toRotationMatrix();
             assert_true(Eigen::AngleAxisd(r.transpose() * k.ee[i].linear()).angle() < 1e-5);
-            // target = object frame pose * grasp offset
+            // target = object frame pose at the period's instant * grasp offset: frame 1 moved on from
+            // its newest pose at v and w (the firmware's extrapolation), frame 0 at rest
             const bool has_target = p == 2 || (p == 1 && i == 1);
             if (!has_target) {
                 assert_true(std::isnan(x.target_position[i][0]) && std::isnan(x.pos_error[i]) && std::isnan(x.target_velocity[i][3]));
                 continue;
             }
+            const double ahead = static_cast<double>(x.utime - s2) * 1e-6;
             Eigen::Isometry3d obj = Eigen::Isometry3d::Identity();
-            obj.linear() = (i == 1 ? r0 : r1b).toRotationMatrix();
-            obj.translation() = i == 1 ? p0 : Eigen::Vector3d(p1 + v * dt);
+            obj.linear() = i == 1 ? r0.toRotationMatrix() : Eigen::AngleAxisd(w.norm() * ahead, w.normalized()) * r1b.toRotationMatrix();
+            obj.translation() = i == 1 ? p0 : Eigen::Vector3d(p1 + v * (dt + ahead));
             const Eigen::Isometry3d target = obj * grasps[i].offset;
+            // the firmware's rule in float (ks_targets_at)
             const Eigen::Vector3d tp(x.target_position[i][0], x.target_position[i][1], x.target_position[i][2]);
-            assert_true((tp - target.translation()).norm() < 1e-12);
+            assert_true((tp - target.translation()).norm() < 1e-6);
             const Eigen::Vector3d trv(x.target_rotvec[i][0], x.target_rotvec[i][1], x.target_rotvec[i][2]);
-            assert_true((Eigen::AngleAxisd(trv.norm(), trv.normalized()).toRotationMatrix() - target.linear()).norm() < 1e-9);
+            assert_true((Eigen::AngleAxisd(trv.norm(), trv.normalized()).toRotationMatrix() - target.linear()).norm() < 2e-6);
             assert_true(std::fabs(x.pos_error[i] - (target.translation() - k.ee[i].translation()).norm()) < 2e-6);
             assert_true(std::fabs(x.rot_error[i] - Eigen::AngleAxisd(target.linear().transpose() * k.ee[i].linear()).angle()) < 1e-5);
             // target velocity: frame 1 moved by v dt and turned by w dt; frame 0 has a single pose
