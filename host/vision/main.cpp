@@ -16,6 +16,7 @@
 #include "mcast_route.hpp"
 #include "mono_clock.hpp"
 #include "options.hpp"
+#include "pose_filter.hpp"
 #include "pose_gate.hpp"
 #include "poses_message.hpp"
 #include "source.hpp"
@@ -26,6 +27,7 @@ namespace {
 
 constexpr const char *kProg = "kinsync-vision";
 constexpr double kAxisM = 0.05;  // --show / --record: axis length drawn per object frame
+constexpr int64_t kFilterRestartUs = 500000;  // a longer gap in a frame's poses (a drop-out): its filter starts afresh
 constexpr const char *kChanTruth = "VISION_TRUTH";  // the synthetic camera's true poses (docs/vision.md)
 
 volatile std::sig_atomic_t g_stop = 0;
@@ -111,6 +113,7 @@ int run(const ks::vision::Options &o)
                  o.detector == "markers" ? (o.tracking ? " with tracking" : " on the whole image") : "");
 
     PoseGate gate(task.vision, task.task.frames.size());
+    PoseFilter filter(task.task.frames.size(), kFilterRestartUs);
     StatusLine status(task.task.frames.size());
     int32_t seq = 0, truth_seq = 0;
     const int64_t start = ks::mono_us();
@@ -132,7 +135,10 @@ int run(const ks::vision::Options &o)
             return fail(1, source->describe() + ": " + e.what());
         }
         size_t flagged = 0;
-        for (Detection &d : dets) flagged += !gate.check(d, frame.stamp_us);
+        for (Detection &d : dets) {
+            flagged += !gate.check(d, frame.stamp_us);
+            if (o.smooth) filter.update(d, frame.stamp_us);
+        }
         const int64_t now = ks::mono_us();
         if (!dets.empty()) {
             const kinsync::ks_object_poses_t m = poses_message(dets, frame.stamp_us, seq++, now);

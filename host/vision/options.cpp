@@ -14,7 +14,7 @@ namespace {
 
 const char *const kUsage =
     "usage: kinsync-vision [--task NAME|FILE] [--source SRC] [--calibration FILE] [--detector markers|colour]\n"
-    "                      [--tracking on|off] [--rate HZ] [--duration S] [--hold S] [--show] [--record FILE]\n"
+    "                      [--tracking on|off] [--smooth on|off] [--rate HZ] [--duration S] [--hold S] [--show] [--record FILE]\n"
     "                      [--noise SIGMA] [--blur SIGMA] [--brightness A] [--occlusion F] [--dropout START:LEN]\n"
     "                      [--seed N] [--lcm URL]\n"
     "       kinsync-vision calibrate --help\n"
@@ -26,6 +26,7 @@ const char *const kUsage =
     "                     camera: host/vision/cameras/synthetic.yaml; required for every other source\n"
     "  --detector D       markers (ArUco, full pose; default) or colour (colour balls, the paper's approach)\n"
     "  --tracking on|off  markers: search near the last detection first (default on)\n"
+    "  --smooth on|off    publish each frame's poses through a constant-velocity filter (default on)\n"
     "  --rate HZ          synthetic: frames per second (default: the task's pose_rate); file/folder: replay rate\n"
     "  --duration S       stop after S s (default: synthetic: hold + the task's duration; else the whole source)\n"
     "  --hold S           synthetic: the start poses for S s first, as kinsync-taskgen --hold (default 0)\n"
@@ -84,9 +85,9 @@ Options parse_options(int argc, char **argv)
         else if (opt == "--detector") {
             if (v != "markers" && v != "colour") bad("--detector takes markers or colour, not '" + v + "'");
             o.detector = v;
-        } else if (opt == "--tracking") {
-            if (v != "on" && v != "off") bad("--tracking takes on or off, not '" + v + "'");
-            o.tracking = v == "on";
+        } else if (opt == "--tracking" || opt == "--smooth") {
+            if (v != "on" && v != "off") bad(opt + " takes on or off, not '" + v + "'");
+            (opt == "--tracking" ? o.tracking : o.smooth) = v == "on";
         } else if (opt == "--rate") o.rate = number(opt, v, 0.1, 1000, "a rate in [0.1, 1000] Hz");
         else if (opt == "--duration") o.duration = number(opt, v, 0, 1e7, "a number of seconds >= 0");
         else if (opt == "--hold") o.hold = number(opt, v, 0, 1e7, "a number of seconds >= 0");

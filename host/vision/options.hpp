@@ -13,6 +13,7 @@ struct Options {
     std::string calibration;          // empty: the synthetic camera's file (only with --source synthetic)
     std::string detector = "markers"; // markers | colour
     bool tracking = true;
+    bool smooth = true;               // poses through PoseFilter
     double rate = 0;                  // 0: the task's pose rate (synthetic), the file's own rate (video)
     double duration = -1;             // < 0: hold + the task's duration (synthetic), the whole source otherwise
     double hold = 0;                  // synthetic: the start poses first for this long (the reach phase)

@@ -100,6 +100,7 @@ def bad_options():
                       (["--occlusion", "2"], "--occlusion takes a fraction in [0, 1], not '2'"),
                       (["--dropout", "3"], "--dropout takes START:LEN (seconds), not '3'"),
                       (["--tracking", "maybe"], "--tracking takes on or off, not 'maybe'"),
+                      (["--smooth", "1"], "--smooth takes on or off, not '1'"),
                       (["--frobnicate", "1"], "unknown option '--frobnicate'"),
                       (["--task"], "--task needs a value")):
         expect(" ".join(args), args, 2, "kinsync-vision: " + msg)
