@@ -18,3 +18,6 @@ ALL_TARGETS += $(VISION)
 vision: $(VISION)
 # the synthetic camera's calibration file, found from wherever the binary runs
 $(BUILD)/rel/host/vision/options.o $(BUILD)/san/host/vision/options.o: HOST_CXXFLAGS += -DKS_VISION_DIR='"$(abspath host/vision)"'
+# the rig: vision in the loop (tests/hil/vision_common.sh)
+HIL_SCENARIOS += vision_carry vision_dropout
+HIL_DEPS += $(VISION)
