@@ -44,6 +44,9 @@ ks_stamped_pose stamped_of(const StampedPose &s)
     return p;
 }
 
+// The track's two poses give a velocity (distinct stamps).
+bool moving_track(const FrameTrack &tr) { return tr.n == 2 && tr.newest.stamp_us > tr.before.stamp_us; }
+
 // The EE's target at host time t by the firmware's own rule (ks_targets_at: its frame's two newest
 // poses extrapolated at constant velocity, times the grasp), so its error is the planner's.
 Eigen::Isometry3d target_at(const FrameTrack &tr, const Grasp &g, int64_t t)
@@ -54,16 +57,13 @@ Eigen::Isometry3d target_at(const FrameTrack &tr, const Grasp &g, int64_t t)
     ks_frame_track track{};
     track.p[0] = stamped_of(tr.before);
     track.p[1] = stamped_of(tr.newest);
-    track.count = static_cast<uint8_t>(tr.n == 2 && tr.newest.stamp_us > tr.before.stamp_us ? 2 : 1);
+    track.count = moving_track(tr) ? 2 : 1;
     const ks_targets_limits no_limits{INT32_MAX, INFINITY, INFINITY};  // the firmware judges staleness and jumps
     ks_target out;
     uint8_t bad;
     ks_targets_at(&task, &track, &no_limits, static_cast<uint32_t>(t), 0, &out, &bad);
-    Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
-    const Eigen::Vector3d rv = Eigen::Map<const Eigen::Vector3f>(out.now.rv).cast<double>();
-    if (rv.norm() > 0) x.linear() = Eigen::AngleAxisd(rv.norm(), rv.normalized()).toRotationMatrix();
-    x.translation() = Eigen::Map<const Eigen::Vector3f>(out.now.p).cast<double>();
-    return x;
+    return pose_from_rotvec(Eigen::Map<const Eigen::Vector3f>(out.now.p).cast<double>(),
+                            Eigen::Map<const Eigen::Vector3f>(out.now.rv).cast<double>());
 }
 
 }  // namespace
@@ -120,7 +120,7 @@ kinsync::ks_ee_state_t EePeriod::update(const std::vector<double> &q, int64_t t,
         s.pos_error[i] = (target.translation() - ee[i].translation()).norm();
         s.rot_error[i] = Eigen::AngleAxisd(target.linear().transpose() * ee[i].linear()).angle();
         s.target_velocity[i].assign(6, 0.0);
-        if (tr.n == 2 && tr.newest.stamp_us > tr.before.stamp_us) {
+        if (moving_track(tr)) {
             const auto v = twist_between(tr.before.pose * g.offset, tr.newest.pose * g.offset,
                                          static_cast<double>(tr.newest.stamp_us - tr.before.stamp_us) * 1e-6);
             s.target_velocity[i].assign(v.data(), v.data() + 6);
