@@ -56,6 +56,17 @@ void rvec_tvec(const Eigen::Isometry3d &p, cv::Mat &rvec, cv::Mat &tvec)
     cv::eigen2cv(Eigen::Vector3d(p.translation()), tvec);
 }
 
+// Root mean square distance (px) of the object points projected by (r, t) to their image points.
+double reprojection_rms(const CameraModel &cam, const std::vector<cv::Point3f> &obj, const std::vector<cv::Point2f> &img,
+                        const cv::Mat &r, const cv::Mat &t)
+{
+    std::vector<cv::Point2f> proj;
+    cv::projectPoints(obj, r, t, cam.K, cam.dist, proj);
+    double sq = 0;
+    for (size_t i = 0; i < proj.size(); i++) sq += std::pow(cv::norm(proj[i] - img[i]), 2);
+    return std::sqrt(sq / double(proj.size()));
+}
+
 }  // namespace
 
 MarkerDetector::MarkerDetector(const TaskFile &task, const CameraModel &cam, bool tracking)
@@ -129,7 +140,8 @@ bool MarkerDetector::solve(int frame, const std::vector<Found> &found, Detection
     }
     if (!largest) return false;
     // candidates: both solutions of the largest marker alone (a square is ambiguous when seen
-    // nearly face-on), and the last pose when tracking; each refined on every corner of the frame
+    // nearly face-on), and the last pose when tracking; the one that fits every corner of the
+    // frame best is refined on them (refining each of them cost three times as much, same poses)
     std::vector<cv::Mat> rvecs, tvecs;
     const auto oc = object_corners(task_.vision.markers[largest->spec]);
     cv::solvePnPGeneric(oc, largest->corners, cam_.K, cam_.dist, rvecs, tvecs, false, cv::SOLVEPNP_IPPE);
@@ -139,17 +151,18 @@ bool MarkerDetector::solve(int frame, const std::vector<Found> &found, Detection
         rvecs.push_back(r);
         tvecs.push_back(t);
     }
-    double best = HUGE_VAL;
-    cv::Mat best_r, best_t;
+    if (rvecs.empty()) return false;
+    size_t pick = 0;
+    double pick_rms = HUGE_VAL;
     for (size_t k = 0; k < rvecs.size(); k++) {
-        cv::Mat r = rvecs[k].clone(), t = tvecs[k].clone();
-        if (obj.size() > 4) cv::solvePnPRefineLM(obj, img, cam_.K, cam_.dist, r, t);
-        std::vector<cv::Point2f> proj;
-        cv::projectPoints(obj, r, t, cam_.K, cam_.dist, proj);
-        double sq = 0;
-        for (size_t i = 0; i < proj.size(); i++) sq += std::pow(cv::norm(proj[i] - img[i]), 2);
-        const double rms = std::sqrt(sq / double(proj.size()));
-        if (rms < best) best = rms, best_r = r, best_t = t;
+        const double rms = reprojection_rms(cam_, obj, img, rvecs[k], tvecs[k]);
+        if (rms < pick_rms) pick_rms = rms, pick = k;
+    }
+    cv::Mat best_r = rvecs[pick].clone(), best_t = tvecs[pick].clone();
+    double best = pick_rms;
+    if (obj.size() > 4) {
+        cv::solvePnPRefineLM(obj, img, cam_.K, cam_.dist, best_r, best_t);
+        best = reprojection_rms(cam_, obj, img, best_r, best_t);
     }
     if (!(best <= kMaxReprojPx)) return false;
     const int n = int(obj.size() / 4);
