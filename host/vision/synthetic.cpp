@@ -131,11 +131,8 @@ SyntheticCamera::SyntheticCamera(const TaskFile &task, const CameraModel &cam, c
             for (int u = 0; u < cam.size.width; u++) px.emplace_back(float(u), float(v));
         std::vector<cv::Point2f> ideal;
         cv::undistortPoints(px, ideal, cam.K, cam.dist, cv::noArray(), cam.K);
-        cv::Mat(ideal).reshape(2, cam.size.height).copyTo(map_x_);
-        cv::Mat xy[2];
-        cv::split(map_x_, xy);
-        map_x_ = xy[0];
-        map_y_ = xy[1];
+        // fixed point (1/32 px): remap's fast path, a third of a frame's render with float maps
+        cv::convertMaps(cv::Mat(ideal).reshape(2, cam.size.height), cv::noArray(), map_px_, map_frac_, CV_16SC2);
     }
 }
 
@@ -220,11 +217,11 @@ void SyntheticCamera::render(double t, Frame &out)
         if (opt_.occlusion > 0 && first_marker_[size_t(v.markers[size_t(k)].frame)] == k) draw_occluder(size_t(k), cam_T_obj, ideal);
     }
     cv::Mat img;
-    if (map_x_.empty()) img = ideal;
-    else cv::remap(ideal, img, map_x_, map_y_, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-    if (!depth.empty() && !map_x_.empty()) {
+    if (map_px_.empty()) img = ideal;
+    else cv::remap(ideal, img, map_px_, map_frac_, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    if (!depth.empty() && !map_px_.empty()) {
         cv::Mat ideal_depth = depth;
-        cv::remap(ideal_depth, depth, map_x_, map_y_, cv::INTER_NEAREST, cv::BORDER_CONSTANT);
+        cv::remap(ideal_depth, depth, map_px_, map_frac_, cv::INTER_NEAREST, cv::BORDER_CONSTANT);
     }
     if (opt_.blur > 0) cv::GaussianBlur(img, img, cv::Size(), opt_.blur);
     if (opt_.brightness != 0) img.convertTo(img, -1, 1.0 + opt_.brightness * std::sin(2 * M_PI * t / kBrightnessPeriod));

@@ -45,7 +45,7 @@ private:
     std::vector<std::vector<cv::Mat>> plates_;  // per marker: its image on a white plate, 128 .. 16 px
     double plate_scale_ = 1.0;       // plate side / black square side
     std::vector<int> first_marker_;  // per object frame: its first marker (the one occlusion covers), -1 none
-    cv::Mat map_x_, map_y_;          // distortion: output pixel -> ideal image pixel (empty: none)
+    cv::Mat map_px_, map_frac_;      // distortion: output pixel -> ideal image pixel (cv::convertMaps' CV_16SC2; empty: none)
     cv::RNG rng_;
     cv::Mat noise_;                  // per-pixel noise, CV_16S, larger than a frame (render() takes a window)
 };
