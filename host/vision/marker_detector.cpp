@@ -77,6 +77,9 @@ MarkerDetector::MarkerDetector(const TaskFile &task, const CameraModel &cam, boo
     // a 5 x 5 window (not OpenCV's 11 x 11): on a 24 px marker (4 cm at 1 m) the larger one reached
     // into the code bits and pulled the corners inwards, 16 mm too near at 1 m, 1.8 px off
     params_->cornerRefinementWinSize = 2;
+    // threshold windows of 13 and 23 px, not 3, 13 and 23: the 3 px one thresholds the sensor noise
+    // into specks, all traced as contours, and its candidates put frames 2 cm off at 1 m
+    params_->adaptiveThreshWinSizeMin = 13;
     spec_of_id_.assign(size_t(dict_->bytesList.rows), -1);
     markers_of_frame_.assign(task.task.frames.size(), 0);
     for (size_t i = 0; i < task.vision.markers.size(); i++) {

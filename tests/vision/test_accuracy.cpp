@@ -49,7 +49,7 @@ void accuracy_at_distances(void **)
     const Eigen::Vector3d centre = task.task.frames[0].start.translation();
     struct Bound {
         double distance, pos_m, rot_rad;
-    } bounds[] = {{0.3, 0.001, 0.0087}, {0.5, 0.003, 0.007}, {1.0, 0.009, 0.0105}};  // measured 0.41 / 1.36 / 4.36 mm, 0.20 / 0.15 / 0.29 deg
+    } bounds[] = {{0.3, 0.001, 0.0087}, {0.5, 0.003, 0.007}, {1.0, 0.009, 0.0105}};  // measured 0.41 / 1.39 / 4.61 mm, 0.22 / 0.24 / 0.48 deg
     SyntheticOptions opt;
     opt.seed = 7;
     for (const Bound &b : bounds) {
@@ -75,14 +75,14 @@ void harder_views(void **)
     std::printf("occlusion 0.5:\n");
     Errors e = run(task, cam, opt, true);
     assert_int_equal(e.detected, e.frames);
-    assert_true(e.pos_max < 0.011 && e.rot_max < 0.021);  // measured 5.5 mm, 0.59 deg
+    assert_true(e.pos_max < 0.011 && e.rot_max < 0.021);  // measured 5.5 mm, 0.60 deg
     assert_true(e.quality_min < 0.5);  // one marker of two
     opt.occlusion = 0;
     opt.brightness = 0.5;  // gain 0.5 .. 1.5
     std::printf("brightness 0.5:\n");
     e = run(task, cam, opt, false);
     assert_int_equal(e.detected, e.frames);
-    assert_true(e.pos_max < 0.005 && e.rot_max < 0.013);  // measured 2.4 mm, 0.37 deg
+    assert_true(e.pos_max < 0.005 && e.rot_max < 0.013);  // measured 2.4 mm, 0.36 deg
 }
 
 void no_object_no_pose(void **)
