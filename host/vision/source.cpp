@@ -29,8 +29,10 @@ public:
             if (dropped(t)) continue;
             if (t0_ < 0) t0_ = mono_us() - int64_t(t * 1e6);
             const int64_t stamp = t0_ + int64_t(t * 1e6);
-            if (run_.realtime) sleep_until_us(stamp);
+            // rendered ahead, handed out at its capture time: a real camera's image costs the
+            // reader nothing, so the render is not in the frame's latency
             cam_.render(t, out);
+            if (run_.realtime) sleep_until_us(stamp);
             out.stamp_us = run_.realtime ? stamp : mono_us();
             out.index = k_++;
             return true;

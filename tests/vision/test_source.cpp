@@ -35,7 +35,8 @@ std::unique_ptr<Source> camera(double duration_s, std::vector<std::pair<double, 
 }
 
 // A prompt consumer gets every frame, one period apart, none skipped (at 5 Hz: a render under the
-// sanitizers on a loaded machine stays well within a period).
+// sanitizers on a loaded machine stays well within a period), and none before its capture time
+// (frames are rendered ahead).
 void every_frame_when_prompt(void **)
 {
     auto src = camera(1.2, {}, 5.0);
@@ -43,6 +44,7 @@ void every_frame_when_prompt(void **)
     int64_t first = 0;
     for (int k = 0; k < 6; k++) {
         assert_true(src->next(f));
+        assert_true(ks::mono_us() >= f.stamp_us);
         if (k == 0) first = f.stamp_us;
         assert_int_equal(f.index, k);
         assert_int_equal(f.stamp_us - first, k * 200000);
