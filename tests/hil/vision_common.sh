@@ -4,6 +4,11 @@
 # tests/hil/lcm_limits.json (docs/rig.md says how they were set).
 VISION=$bin/host/vision/kinsync-vision
 RIG_LIMITS=vision
+# 25 Hz, not lcm_common.sh's 50: the camera's work comes on top of the chain's, and on a slower CI
+# machine's guest the processes took 1.25 CPUs of the two at 50 Hz (firmware, drives, gateway and
+# recorder 0.2, 0.25, 0.3 and 0.15, vision 0.35) and the camera fell behind; at 25 Hz the chain
+# takes about half and the planner still runs five times per pose (docs/rig.md)
+RIG_RATE_HZ=25
 # The camera: the synthetic one at 320x240 (host/vision/cameras/synthetic_320x240.yaml), 5 frames
 # per second. In the TCG guest a 640x480 frame (render, then detect) took ~85 ms of CPU alone and
 # 110-290 ms in the chain (latency growing until targets went stale); a 320x240 frame takes ~40 ms

@@ -2,7 +2,7 @@
 # A camera drop-out mid-task: vision_carry with no frames for 0.5 s from 5 s into the motion. The
 # firmware sees its targets go stale, holds (one FW_FAULT target_stale), and runs and tracks again
 # once poses return; judged as vision_carry outside the drop-out (lcm_judge.py --dropout).
-# hil-timeout: 240
+# hil-timeout: 300
 . "$REPO/tools/hil/lib.sh"
 . "$REPO/tests/hil/lcm_common.sh"
 . "$REPO/tests/hil/vision_common.sh"
