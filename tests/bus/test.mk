@@ -1,11 +1,12 @@
 # tests/bus: the bus codecs against firmware/bus/kinsync.dbc (cantools, both directions, every
-# message), link reassembly / task setup (CMocka) and a 10^5-frame fuzz of every decoder.
+# message), link reassembly / task setup (CMocka), a 10^5-frame fuzz of every decoder and the time
+# base across the clock wrap.
 # ASan + UBSan variant; run from the repo root.
 BUSTEST_DIR := $(BUILD)/san/tests/bus
 BUSTEST_OBJS = $(call objs,san,$(BUS_SRC) $(LINK_SRC))
 BUSTEST_LDFLAGS := -fsanitize=address,undefined
 BUSTEST_CLI := $(BUSTEST_DIR)/codec_cli
-BUSTEST_CMOCKA := $(BUSTEST_DIR)/test_link $(BUSTEST_DIR)/test_link_fuzz
+BUSTEST_CMOCKA := $(BUSTEST_DIR)/test_link $(BUSTEST_DIR)/test_link_fuzz $(BUSTEST_DIR)/test_time
 
 $(BUSTEST_CLI): $(BUSTEST_DIR)/codec_cli.o $(BUSTEST_OBJS)
 	$(CC) $(BUSTEST_LDFLAGS) $^ -o $@ -lm
