@@ -37,7 +37,8 @@ void ks_app_init(ks_app *a, const ks_app_config *c, const ks_can_tx *tx, uint32_
     a->state = KS_LINK_STATE_BOOT;
     ks_link_rx_init(&a->rx);
     ks_link_setup_init(&a->setup);
-    if (ks_co_init(&a->co, tx, c->model->n_joints, &c->co) != 0 ||
+    if (c->targets.timeout_us == 0 || c->targets.timeout_us > KS_TARGETS_MAX_TIMEOUT_US ||
+        ks_co_init(&a->co, tx, c->model->n_joints, &c->co) != 0 ||
         ks_planner_init(&a->pl, c->model, &c->params, a->theta) != KS_OK) {
         a->reason = KS_LINK_REASON_CONFIG_FAILED;
         a->state = KS_LINK_STATE_FAULT;
@@ -170,7 +171,7 @@ static void plan(ks_app *a)
         a->fault_reset = false;
     }
     if (a->cfg.clock) {
-        uint32_t t = (uint32_t)(a->cfg.clock(a->cfg.clock_ctx) - a->sync_us);
+        uint32_t t = ks_time_elapsed(a->sync_us, a->cfg.clock(a->cfg.clock_ctx));
         a->n.loop_time_us = (uint16_t)(t > 65535u ? 65535u : t);
         if (a->n.loop_time_us > a->n.loop_time_max_us) a->n.loop_time_max_us = a->n.loop_time_us;
     }
@@ -187,6 +188,7 @@ void ks_app_period(ks_app *a, uint32_t now_us, uint32_t missed)
     }
     a->synced = false;
     a->sync_us = now_us;
+    for (int k = 0; k < KS_TARGETS_MAX_FRAMES; k++) ks_track_age(&a->track[k], now_us);
     if (a->state == KS_LINK_STATE_CONFIGURE) {
         if (a->co.cfg == KS_CO_CFG_DONE) {
             ks_app_enter(a, KS_LINK_STATE_ENABLE);
@@ -207,7 +209,7 @@ void ks_app_period(ks_app *a, uint32_t now_us, uint32_t missed)
     a->planned = false;
 }
 
-static void take_pose(ks_app *a, const ks_can_frame *f)
+static void take_pose(ks_app *a, const ks_can_frame *f, uint32_t now_us)
 {
     ks_link_pose_part part;
     if (ks_link_dec_pose_part(f, &part) != 0) return;
@@ -217,7 +219,8 @@ static void take_pose(ks_app *a, const ks_can_frame *f)
     memcpy(sp.pose.p, p->p, sizeof sp.pose.p);
     memcpy(sp.pose.rv, p->rv, sizeof sp.pose.rv);
     sp.stamp_us = p->stamp_us;
-    ks_track_push(&a->track[p->frame_id], &sp);
+    if (ks_track_push(&a->track[p->frame_id], &sp, now_us, a->cfg.targets.timeout_us) == KS_TRACK_BAD_STAMP)
+        a->n.poses_bad_stamp++;
 }
 
 void ks_app_on_frame(ks_app *a, const ks_can_frame *f, uint32_t now_us)
@@ -233,7 +236,7 @@ void ks_app_on_frame(ks_app *a, const ks_can_frame *f, uint32_t now_us)
     }
     r = ks_link_rx_frame(&a->rx, f);
     if (r >= 0) {
-        if (r == 1) take_pose(a, f);
+        if (r == 1) take_pose(a, f, now_us);
         return;
     }
     r = ks_link_setup_frame(&a->setup, f);
@@ -251,7 +254,7 @@ void ks_app_on_frame(ks_app *a, const ks_can_frame *f, uint32_t now_us)
 void ks_app_poll(ks_app *a, uint32_t now_us)
 {
     ks_co_poll(&a->co, now_us);
-    if (a->synced && !a->planned && (uint32_t)(now_us - a->sync_us) >= a->cfg.tpdo_deadline_us) {
+    if (a->synced && !a->planned && ks_time_elapsed(a->sync_us, now_us) >= a->cfg.tpdo_deadline_us) {
         a->n.late_plans++;
         plan(a);
     }
@@ -262,7 +265,7 @@ uint32_t ks_app_next_wakeup(const ks_app *a, uint32_t now_us)
     /* SDO exchanges (start-up configuration) time out and retry in milliseconds */
     uint32_t step = a->co.cfg == KS_CO_CFG_RUNNING ? 1000u : a->cfg.period_us;
     if (a->synced && !a->planned) {
-        uint32_t since = now_us - a->sync_us;
+        uint32_t since = ks_time_elapsed(a->sync_us, now_us);
         if (since >= a->cfg.tpdo_deadline_us) return 0;
         uint32_t left = a->cfg.tpdo_deadline_us - since;
         return left < step ? left : step;
@@ -283,9 +286,10 @@ void ks_app_shutdown(ks_app *a, uint32_t now_us)
 void ks_app_status_line(const ks_app *a, char *buf, unsigned n)
 {
     snprintf(buf, n, "state %s reason %s node %u | periods %lu overruns %lu late %lu | loop %u us (max %u) | "
-             "poses %lu dropped %lu | rx unknown %lu malformed %lu",
+             "poses %lu dropped %lu bad stamp %lu | rx unknown %lu malformed %lu",
              ks_link_state_name(a->state), ks_link_reason_name(a->reason), a->fault_node, (unsigned long)a->n.periods,
              (unsigned long)a->n.overruns, (unsigned long)a->n.late_plans, a->n.loop_time_us, a->n.loop_time_max_us,
-             (unsigned long)a->rx.complete, (unsigned long)ks_link_rx_dropped(&a->rx), (unsigned long)a->n.rx_unknown,
+             (unsigned long)a->rx.complete, (unsigned long)ks_link_rx_dropped(&a->rx), (unsigned long)a->n.poses_bad_stamp,
+             (unsigned long)a->n.rx_unknown,
              (unsigned long)a->n.rx_malformed);
 }

@@ -25,7 +25,7 @@ typedef struct {
     uint32_t period_us;            /* control period = SYNC period */
     uint32_t tpdo_deadline_us;     /* after SYNC: plan with the feedback that has arrived by then */
     uint8_t silent_periods;        /* a drive without TPDO for this many periods in a row: HOLD */
-    ks_targets_limits targets;     /* stale and jump limits of object poses */
+    ks_targets_limits targets;     /* stale and jump limits of object poses (timeout 1 us .. 60 s) */
     uint8_t stale_resume_periods;  /* a hold on stale poses ends by itself after this many periods of
                                       usable ones (a camera back from a drop-out); 0: only start ends it */
     ks_co_config co;               /* joint-bus timing */
@@ -41,6 +41,7 @@ typedef struct {
     uint32_t rx_malformed;         /* frames in a known id range with a bad length or content */
     uint32_t commands, commands_refused;
     uint32_t planner_rejects;      /* planner steps that returned a non-ok status */
+    uint32_t poses_bad_stamp;      /* poses stamped older than the pose timeout, or as far ahead */
     uint16_t loop_time_us;         /* SYNC to RPDOs sent, last period */
     uint16_t loop_time_max_us;
 } ks_app_counters;

@@ -2,13 +2,23 @@
 
 #include "ks_math.h"
 
-int ks_track_push(ks_frame_track *t, const ks_stamped_pose *pose)
+ks_track_result ks_track_push(ks_frame_track *t, const ks_stamped_pose *pose, uint32_t now_us, uint32_t timeout_us)
 {
-    if (t->count > 0 && (int32_t)(pose->stamp_us - t->p[1].stamp_us) <= 0) return 0;
+    /* within the timeout of now, the stamp's offsets to now and to the newest pose (tracks are
+     * forgotten before KS_TRACK_FORGET_US) are exact */
+    int32_t age = ks_time_offset(now_us, pose->stamp_us);
+    if (age > (int32_t)timeout_us || age < -(int32_t)timeout_us) return KS_TRACK_BAD_STAMP;
+    if (t->count > 0 && ks_time_offset(pose->stamp_us, t->p[1].stamp_us) <= 0) return KS_TRACK_NOT_NEWER;
     t->p[0] = t->p[1];
     t->p[1] = *pose;
     if (t->count < 2) t->count++;
-    return 1;
+    ks_age_restart(&t->age, pose->stamp_us, 0);
+    return KS_TRACK_TAKEN;
+}
+
+void ks_track_age(ks_frame_track *t, uint32_t now_us)
+{
+    if (t->count > 0 && ks_age_update(&t->age, now_us) > KS_TRACK_FORGET_US) t->count = 0;
 }
 
 static void to_frame(const ks_pose *p, ks_frame *f)
@@ -28,8 +38,8 @@ static ks_targets_status frame_at(const ks_frame_track *tr, const ks_targets_lim
         return KS_TARGETS_OK;
     }
     const ks_stamped_pose *o = &tr->p[0];
-    float span = (float)(int32_t)(n->stamp_us - o->stamp_us) * 1e-6f;
-    float ahead = (float)(int32_t)(t - n->stamp_us) * 1e-6f;
+    float span = (float)ks_time_offset(n->stamp_us, o->stamp_us) * 1e-6f;
+    float ahead = (float)ks_time_offset(t, n->stamp_us) * 1e-6f;
     ks_frame older;
     to_frame(&o->pose, &older);
     float dp[3], rr[9], drv[3];
@@ -60,7 +70,7 @@ ks_targets_status ks_targets_at(const ks_task *task, const ks_frame_track *track
         const ks_frame_track *tr = &tracks[task->frame_id[i]];
         *bad_ee = i;
         if (tr->count == 0) return KS_TARGETS_NO_POSE;
-        if ((int32_t)(t_us - tr->p[1].stamp_us) > (int32_t)lim->timeout_us) return KS_TARGETS_STALE;
+        if (ks_age_at(&tr->age, t_us) > lim->timeout_us) return KS_TARGETS_STALE;
         ks_frame now, next, ee;
         ks_targets_status st = frame_at(tr, lim, t_us, &now);
         if (st == KS_TARGETS_OK) st = frame_at(tr, lim, t_us + dt_us, &next);

@@ -7,8 +7,12 @@
 #include <stdint.h>
 
 #include "ks_planner.h"
+#include "ks_time.h"
 
 #define KS_TARGETS_MAX_FRAMES 8
+#define KS_TARGETS_MAX_TIMEOUT_US 60000000u /* a pose timeout longer than a minute is refused */
+#define KS_TRACK_FORGET_US 0x40000000u      /* 17.9 min: an older pose pairs with nothing, its stamp
+                                                is not compared (stamp offsets are exact to 35.8 min) */
 
 /* One received object pose in firmware time. */
 typedef struct {
@@ -16,10 +20,12 @@ typedef struct {
     uint32_t stamp_us;
 } ks_stamped_pose;
 
-/* The latest two poses of an object frame: count 0, 1 or 2 of them are valid (newest in [1]). */
+/* The latest two poses of an object frame: count 0, 1 or 2 of them are valid (newest in [1]); age:
+ * the newest pose's, from its stamp on (a stamp in the future is age 0 until then). */
 typedef struct {
     ks_stamped_pose p[2];
     uint8_t count;
+    ks_age age;
 } ks_frame_track;
 
 typedef struct {
@@ -41,11 +47,22 @@ typedef struct {
     float max_rate;       /* rad/s of its rotation */
 } ks_targets_limits;
 
-/* Adds pose to a track (drops the oldest); a pose not newer than the newest replaces nothing: returns 0 then. */
-int ks_track_push(ks_frame_track *t, const ks_stamped_pose *pose);
+typedef enum {
+    KS_TRACK_TAKEN = 0,
+    KS_TRACK_NOT_NEWER,   /* its stamp is not after the newest pose's: nothing changes */
+    KS_TRACK_BAD_STAMP    /* older than timeout_us at now_us, or as far in the future: refused */
+} ks_track_result;
+
+/* Adds pose, received at now_us, to a track (drops the oldest). */
+ks_track_result ks_track_push(ks_frame_track *t, const ks_stamped_pose *pose, uint32_t now_us, uint32_t timeout_us);
+
+/* Brings the track's age to now_us; a track whose newest pose is older than KS_TRACK_FORGET_US is
+ * emptied. Called at least every KS_TRACK_FORGET_US (every period in the app). */
+void ks_track_age(ks_frame_track *t, uint32_t now_us);
 
 /* Targets of every EE of task at time t_us and t_us + dt_us, extrapolated from each frame's two newest
- * poses (constant velocity; one pose: at rest). On a non-OK status *bad_ee names the EE. */
+ * poses (constant velocity; one pose: at rest); stale when the newest pose's age at t_us is above
+ * lim->timeout_us (at most KS_TARGETS_MAX_TIMEOUT_US). On a non-OK status *bad_ee names the EE. */
 ks_targets_status ks_targets_at(const ks_task *task, const ks_frame_track *tracks, const ks_targets_limits *lim,
                                 uint32_t t_us, uint32_t dt_us, ks_target *out, uint8_t *bad_ee);
 

@@ -79,7 +79,7 @@ static int all_booted(const ks_canopen *co)
 void ks_co_cfg_advance(ks_canopen *co, uint32_t now_us)
 {
     if (co->cfg_phase == KS_CO_PH_BOOT) {
-        if (!all_booted(co) && (int32_t)(now_us - co->cfg_deadline_us) < 0) return;
+        if (!all_booted(co) && !ks_age_reached(&co->cfg_boot_wait, now_us, co->conf.boot_wait_us)) return;
         (void)ks_co_nmt(co, KS_NMT_PREOP, 0);
         co->cfg_phase = KS_CO_PH_SDO;
         co->cfg_drive = 0;
@@ -132,7 +132,7 @@ void ks_co_configure(ks_canopen *co, uint32_t now_us)
     co->cfg_fail_subindex = 0;
     co->cfg_fail_abort = 0;
     co->cfg_phase = KS_CO_PH_BOOT;
-    co->cfg_deadline_us = now_us + co->conf.boot_wait_us;
+    ks_age_restart(&co->cfg_boot_wait, now_us, 0);
     (void)ks_co_nmt(co, KS_NMT_RESET_COMM, 0);
     ks_co_cfg_advance(co, now_us); /* no boot-up wait: straight on */
 }

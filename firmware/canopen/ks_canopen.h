@@ -33,7 +33,7 @@ typedef struct {
     uint8_t cfg_drive;               /* internal: drive index of the current write */
     uint8_t cfg_step;                /* internal: table step of the current write */
     bool cfg_verify;                 /* internal: reading back an object that refused a write as read-only */
-    uint32_t cfg_deadline_us;        /* internal: end of the boot-up wait */
+    ks_age cfg_boot_wait;            /* internal: since the boot-up wait began */
     uint8_t cfg_fail_node;           /* when FAILED: drive, object and abort code (0 = timeout) */
     uint16_t cfg_fail_index;
     uint8_t cfg_fail_subindex;

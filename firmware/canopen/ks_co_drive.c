@@ -19,7 +19,7 @@ int ks_co_drive_heartbeat(ks_co_drive *d, uint8_t state, uint32_t now_us)
     d->heartbeat_seen = true;
     d->heartbeat_lost = false;
     d->last_heartbeat_us = now_us;
-    d->heartbeat_ref_us = now_us;
+    ks_age_restart(&d->heartbeat_age, now_us, 0);
     if (state == KS_NMT_STATE_BOOTUP) {
         d->bootup_seen = true;
         d->bootups++;
@@ -52,14 +52,13 @@ void ks_co_drive_watch(ks_co_drive *d, uint32_t now_us)
     d->heartbeat_lost = false;
     d->operational_seen = false;
     d->rebooted = false;
-    d->heartbeat_ref_us = now_us;
+    ks_age_restart(&d->heartbeat_age, now_us, 0);
 }
 
 int ks_co_drive_check(ks_co_drive *d, uint32_t timeout_us, uint32_t now_us)
 {
-    /* latched until the next heartbeat: the wrapping difference is only meaningful for ~35 minutes */
-    if (!d->watched || d->heartbeat_lost) return 0;
-    if ((int32_t)(now_us - d->heartbeat_ref_us) <= (int32_t)timeout_us) return 0;
+    if (!d->watched || d->heartbeat_lost) return 0; /* latched until the next heartbeat */
+    if (ks_age_update(&d->heartbeat_age, now_us) <= timeout_us) return 0;
     d->heartbeat_lost = true;
     d->heartbeat_losses++;
     return 1;

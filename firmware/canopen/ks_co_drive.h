@@ -6,6 +6,7 @@
 #include <stdint.h>
 
 #include "ks_cia.h"
+#include "ks_time.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -32,7 +33,7 @@ typedef struct {
     bool operational_seen;      /* a heartbeat said Operational since supervision started */
     bool rebooted;              /* a boot-up arrived while supervised (configuration lost) */
     uint32_t last_heartbeat_us;
-    uint32_t heartbeat_ref_us;  /* supervision: start or last heartbeat, whichever is later */
+    ks_age heartbeat_age;       /* supervision: since its start or the last heartbeat, whichever is later */
     uint32_t heartbeat_losses;  /* times heartbeat_lost was raised */
     uint32_t bootups;
     /* TPDO1: statusword + position actual */

@@ -49,7 +49,7 @@ static int start(ks_sdo_client *c, bool upload, uint8_t node, uint16_t index, ui
     c->size = size;
     c->abort_code = 0;
     c->retries_left = c->retries;
-    c->deadline_us = now_us + c->timeout_us;
+    ks_age_restart(&c->attempt_age, now_us, 0);
     c->status = KS_SDO_BUSY;
     send_request(c);
     return 0;
@@ -98,11 +98,11 @@ int ks_sdo_on_response(ks_sdo_client *c, uint8_t node, const ks_sdo *s)
 
 void ks_sdo_poll(ks_sdo_client *c, uint32_t now_us)
 {
-    if (c->status != KS_SDO_BUSY || (int32_t)(now_us - c->deadline_us) < 0) return;
+    if (c->status != KS_SDO_BUSY || !ks_age_reached(&c->attempt_age, now_us, c->timeout_us)) return;
     if (c->retries_left > 0) {
         c->retries_left--;
         c->retries_used++;
-        c->deadline_us = now_us + c->timeout_us;
+        ks_age_restart(&c->attempt_age, now_us, 0);
         send_request(c);
         return;
     }

@@ -6,6 +6,7 @@
 #include <stdint.h>
 
 #include "ks_cia.h"
+#include "ks_time.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -35,7 +36,7 @@ typedef struct {
     uint32_t value;        /* written, or read (zero-extended to 32 bits) */
     uint8_t size;          /* bytes 1..4 */
     uint32_t abort_code;   /* when ABORTED */
-    uint32_t deadline_us;  /* of the current attempt */
+    ks_age attempt_age;    /* since the current attempt was sent */
     uint8_t retries_left;
     uint32_t timeouts;     /* transfers failed by timeout */
     uint32_t aborts;       /* transfers aborted (server or protocol error) */

@@ -58,6 +58,7 @@ Eigen::Isometry3d target_at(const FrameTrack &tr, const Grasp &g, int64_t t)
     track.p[0] = stamped_of(tr.before);
     track.p[1] = stamped_of(tr.newest);
     track.count = moving_track(tr) ? 2 : 1;
+    ks_age_restart(&track.age, track.p[1].stamp_us, 0);
     const ks_targets_limits no_limits{INT32_MAX, INFINITY, INFINITY};  // the firmware judges staleness and jumps
     ks_target out;
     uint8_t bad;

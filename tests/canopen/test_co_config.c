@@ -103,6 +103,25 @@ static void test_boot_wait(void **state)
     assert_int_equal(co.cfg, KS_CO_CFG_DONE);
 }
 
+/* The boot-up wait across the 2^32 us wrap, polled every ms: over at exactly boot_wait_us. */
+static void test_boot_wait_across_wrap(void **state)
+{
+    (void)state;
+    const uint32_t t0 = 0xFFFFFFFFu - 40000u;
+    init(2, co_test_config());
+    bus.drive[1].no_bootup = true;
+    ks_co_configure(&co, t0);
+    co_bus_pump(&bus, &co, t0);
+    for (uint32_t e = 1000; e < 100000; e += 1000) {
+        ks_co_poll(&co, t0 + e);
+        assert_int_equal(bus.n_sent, 1);
+    }
+    ks_co_poll(&co, t0 + 100000);
+    assert_int_equal(bus.n_sent, 3);
+    co_bus_pump(&bus, &co, t0 + 100000);
+    assert_int_equal(co.cfg, KS_CO_CFG_DONE);
+}
+
 static void test_period_codes(void **state)
 {
     (void)state;
@@ -259,6 +278,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sequence_exact),          cmocka_unit_test(test_boot_wait),
+        cmocka_unit_test(test_boot_wait_across_wrap),
         cmocka_unit_test(test_period_codes),            cmocka_unit_test(test_timeout_retries_then_fail),
         cmocka_unit_test(test_timeout_retry_succeeds),  cmocka_unit_test(test_abort_reported),
         cmocka_unit_test(test_read_only_verified),

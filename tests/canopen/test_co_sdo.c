@@ -132,6 +132,32 @@ static void test_timeout_and_refused_send(void **state)
     expect_last(0x602, d);
 }
 
+/* Timeouts across the 2^32 us wrap, polled every 100 us: each attempt times out exactly timeout_us
+ * after it was sent, whichever side of the wrap the stamps fall; after the last attempt the client
+ * stays timed out through waits of 2^31 - 1, 2^31 and 2^32 + 5 us (no poll then looks "early"). */
+static void test_timeout_across_wrap(void **state)
+{
+    (void)state;
+    const uint32_t starts[] = {0xFFFFFFFFu - 1500u, 0xFFFFFFFFu, 0x7FFFFF00u};
+    for (unsigned k = 0; k < sizeof starts / sizeof starts[0]; k++) {
+        client(); /* 1000 us, 1 retry */
+        uint32_t t0 = starts[k];
+        assert_int_equal(ks_sdo_upload(&c, 3, 0x6064, 0, t0), 0);
+        for (uint32_t e = 100; e <= 3000; e += 100) {
+            ks_sdo_poll(&c, t0 + e);
+            assert_int_equal(bus.n_sent, e < 1000 ? 1 : e < 2000 ? 2 : 3); /* request, retry, abort */
+            assert_int_equal(c.status, e < 2000 ? KS_SDO_BUSY : KS_SDO_TIMEOUT);
+        }
+        const uint64_t waits[] = {0x7FFFFFFFull, 0x80000000ull, 0x100000005ull};
+        for (unsigned w = 0; w < 3; w++) {
+            ks_sdo_poll(&c, (uint32_t)(t0 + waits[w]));
+            assert_int_equal(c.status, KS_SDO_TIMEOUT);
+            assert_int_equal(c.timeouts, 1);
+            assert_int_equal(bus.n_sent, 3);
+        }
+    }
+}
+
 static void test_manager_access(void **state)
 {
     (void)state;
@@ -177,7 +203,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_download_sizes),    cmocka_unit_test(test_upload_forms),
         cmocka_unit_test(test_response_matching), cmocka_unit_test(test_timeout_and_refused_send),
-        cmocka_unit_test(test_manager_access),
+        cmocka_unit_test(test_manager_access),    cmocka_unit_test(test_timeout_across_wrap),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -49,6 +49,33 @@ static void test_heartbeat_loss_timing(void **state)
     assert_int_equal(co.heartbeat_losses, 3); /* drives 2, 3 fell silent in the 5 s gap too */
 }
 
+/* A silent drive polled every 10 ms from just before the 2^32 us wrap: lost at the first poll past
+ * the timeout, and still lost (counted once) after 2^31 - 1, 2^31 and 2^32 + 5 us of silence; a
+ * heartbeat then clears it and the timeout counts from that heartbeat again. */
+static void test_heartbeat_silence_across_wrap(void **state)
+{
+    (void)state;
+    const uint32_t t0 = 0xFFFFFFFFu - 75000u;
+    co_configured(&co, &bus, 2, t0);
+    const uint64_t end = 0x100000005ull;
+    for (uint64_t e = 10000; e <= end + 10000; e += 10000) {
+        uint32_t t = (uint32_t)(t0 + e);
+        feed(co_heartbeat(2, 0x05), t);
+        ks_co_poll(&co, t);
+        assert_int_equal(co.drive[0].heartbeat_lost, e > 150000);
+        if (e == 0x7FFFFFFFull / 10000 * 10000 || e == 0x80000000ull / 10000 * 10000 + 10000 || e > end)
+            assert_int_equal(co.drive[0].heartbeat_losses, 1);
+    }
+    assert_false(co.drive[1].heartbeat_lost);
+    uint32_t back = (uint32_t)(t0 + end + 20000);
+    feed(co_heartbeat(1, 0x05), back);
+    ks_co_poll(&co, back + 150000);
+    assert_false(co.drive[0].heartbeat_lost);
+    ks_co_poll(&co, back + 150001);
+    assert_true(co.drive[0].heartbeat_lost);
+    assert_int_equal(co.drive[0].heartbeat_losses, 2);
+}
+
 /* No heartbeat at all: lost timeout after NMT start, not during configuration. */
 static void test_heartbeat_never_seen(void **state)
 {
@@ -211,7 +238,8 @@ static void test_foreign_ids(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_heartbeat_loss_timing), cmocka_unit_test(test_heartbeat_never_seen),
+        cmocka_unit_test(test_heartbeat_loss_timing),
+        cmocka_unit_test(test_heartbeat_silence_across_wrap), cmocka_unit_test(test_heartbeat_never_seen),
         cmocka_unit_test(test_nmt_state_after_start), cmocka_unit_test(test_emcy_pending),
         cmocka_unit_test(test_statusword_fault),      cmocka_unit_test(test_tpdo_freshness),
         cmocka_unit_test(test_malformed),             cmocka_unit_test(test_foreign_ids),

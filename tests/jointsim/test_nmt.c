@@ -208,6 +208,26 @@ static void heartbeat_period(void **state)
 }
 
 /* coarse or late ticks: one heartbeat per tick at most, the phase is kept, missed beats are skipped */
+/* 100 ms heartbeats, ticks every 10 ms for 2^32 + 5 us from just before the wrap: one beat every
+ * 100 ms exactly, none lost or doubled at 2^31 or at the wraps. */
+static void heartbeat_for_hours(void **state)
+{
+    (void)state;
+    ks_drive_config c;
+    fx_config(&c, FX_NODE, FX_TAU);
+    fx_init_at(&X, &c, 0xFFFFFFFFu - 55000u);
+    assert_int_equal(fx_write(&X, 0x1017, 0, 2, 100), 0);
+    uint32_t t_set = X.t, beats = 0;
+    for (uint64_t e = 10000; e <= 0x100000005ull; e += 10000) {
+        fx_clear(&X);
+        fx_run(&X, 10000, 10000);
+        assert_int_equal(X.cap.n, e % 100000 == 0);
+        beats += (uint32_t)X.cap.n;
+    }
+    assert_int_equal(beats, 0x100000005ull / 100000);
+    assert_int_equal(X.t - t_set, 0x100000005ull / 10000 * 10000 % 0x100000000ull);
+}
+
 static void heartbeat_with_coarse_ticks(void **state)
 {
     (void)state;
@@ -248,6 +268,7 @@ int main(void)
         cmocka_unit_test(leaving_operational_disables_the_drive),
         cmocka_unit_test(heartbeat_period),
         cmocka_unit_test(heartbeat_with_coarse_ticks),
+        cmocka_unit_test(heartbeat_for_hours),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

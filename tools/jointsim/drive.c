@@ -7,8 +7,7 @@
 
 #include "ks_cia.h"
 #include "ks_counts.h"
-
-#define HALF_RANGE 0x80000000u /* wrap-safe time comparisons */
+#include "ks_time.h"
 
 /* ---- helpers ------------------------------------------------------------------------------------ */
 
@@ -18,9 +17,6 @@ static int32_t round_i32(double x)
     if (x >= 2147483647.0) return INT32_MAX;
     return (int32_t)lround(x);
 }
-
-/* now is at or after t (both wrap around every 2^32 us) */
-static int reached(uint32_t now, uint32_t t) { return (uint32_t)(now - t) < HALF_RANGE; }
 
 static uint32_t mix(uint32_t x)
 {
@@ -145,8 +141,8 @@ static void send_heartbeat(ks_drive *d)
 
 void ks_drive_advance(ks_drive *d, uint32_t now_us)
 {
-    uint32_t delta = now_us - d->now_us;
-    if (delta == 0 || delta >= HALF_RANGE) return; /* no time, or a time before the last one */
+    int32_t delta = ks_time_offset(now_us, d->now_us);
+    if (delta <= 0) return; /* no time, or a time before the last one */
     double dt = (double)delta * 1e-6;
     d->now_us = now_us;
 
@@ -161,11 +157,10 @@ void ks_drive_advance(ks_drive *d, uint32_t now_us)
         d->vel = 0.0;
     }
 
-    if (d->heartbeat_ms > 0 && reached(now_us, d->next_heartbeat_us)) {
+    uint32_t period = (uint32_t)d->heartbeat_ms * 1000u;
+    if (period > 0 && ks_age_reached(&d->heartbeat_age, now_us, period)) {
         send_heartbeat(d);
-        uint32_t period = (uint32_t)d->heartbeat_ms * 1000u;
-        uint32_t late = now_us - d->next_heartbeat_us;
-        d->next_heartbeat_us += period * (late / period + 1u); /* keep the phase, skip missed beats */
+        ks_age_restart(&d->heartbeat_age, now_us, d->heartbeat_age.age_us % period); /* keep the phase, skip missed beats */
     }
 }
 
@@ -230,7 +225,7 @@ static void boot(ks_drive *d)
     ks_enc_heartbeat(&f, d->cfg.node, KS_NMT_STATE_BOOTUP);
     emit(d, &f);
     d->nmt = KS_NMT_STATE_PREOP;
-    d->next_heartbeat_us = d->now_us + (uint32_t)d->heartbeat_ms * 1000u;
+    ks_age_restart(&d->heartbeat_age, d->now_us, 0);
 }
 
 static void on_nmt(ks_drive *d, const ks_can_frame *f)
@@ -502,7 +497,7 @@ static uint32_t od_store(ks_drive *d, uint16_t index, uint8_t sub, uint32_t v)
     switch (KEY(index, sub)) {
     case KEY(0x1017, 0):
         d->heartbeat_ms = (uint16_t)v;
-        d->next_heartbeat_us = d->now_us + (uint32_t)d->heartbeat_ms * 1000u;
+        ks_age_restart(&d->heartbeat_age, d->now_us, 0);
         return 0;
     case KEY(0x1400, 1):
         if ((v & ~KS_PDO_INVALID) != KS_ID_RPDO1 + d->cfg.node) return KS_SDO_ABORT_VALUE;

@@ -12,6 +12,7 @@
 
 #include "ks_can.h"
 #include "ks_model.h"
+#include "ks_time.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -104,7 +105,7 @@ typedef struct {
     /* CiA 301 */
     uint8_t nmt;            /* KS_NMT_STATE_* */
     uint16_t heartbeat_ms;  /* 0x1017 */
-    uint32_t next_heartbeat_us;
+    ks_age heartbeat_age;   /* since the last heartbeat's due instant */
     uint32_t rpdo_cobid, tpdo_cobid;   /* 0x1400:01, 0x1800:01 */
     uint8_t rpdo_type, tpdo_type;      /* 0x1400:02, 0x1800:02 */
     uint8_t rpdo_map_n, tpdo_map_n;    /* 0x1600:00, 0x1A00:00 */
