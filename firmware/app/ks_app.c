@@ -1,5 +1,6 @@
 #include "ks_app.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -95,6 +96,27 @@ static int all_enabled(const ks_app *a)
     return 1;
 }
 
+/* How far q lies outside the joint's limits (0 inside). */
+static float outside(const ks_joint *jt, float q) { return q < jt->lower ? jt->lower - q : q > jt->upper ? q - jt->upper : 0.0f; }
+
+/* The last line of defence before the bus: every command finite, in counts, and inside its joint's
+ * limits or no further outside than the last command or the measured position, give or take a count
+ * (the planner steps from either and moves a joint that is outside back in). The planner promises
+ * all of it; a broken promise must not reach a drive. */
+static bool commands_ok(const ks_app *a, const float *cmd, int32_t *counts)
+{
+    const ks_model *m = a->cfg.model;
+    for (int j = 0; j < m->n_joints; j++) {
+        const ks_joint *jt = &m->joints[j];
+        int prismatic = jt->type == KS_JOINT_PRISMATIC;
+        float out = outside(jt, cmd[j]);
+        float was = fmaxf(outside(jt, ks_from_counts(a->hold[j], prismatic)), outside(jt, a->theta[j]));
+        if (ks_to_counts(cmd[j], prismatic, &counts[j]) != 0 || (out > 0.0f && out > was + ks_from_counts(1, prismatic)))
+            return false;
+    }
+    return true;
+}
+
 /* RUN: targets at the SYNC instant, one planner step, the command. */
 static void run_step(ks_app *a)
 {
@@ -115,7 +137,13 @@ static void run_step(ks_app *a)
                     0, 0);
         return;
     }
-    for (int j = 0; j < m->n_joints; j++) a->hold[j] = ks_to_counts(cmd[j], m->joints[j].type == KS_JOINT_PRISMATIC);
+    int32_t counts[KS_MAX_JOINTS];
+    if (!commands_ok(a, cmd, counts)) {
+        a->n.commands_blocked++;
+        ks_app_hold(a, KS_LINK_REASON_PLANNER_ERROR, 0, 0); /* every joint keeps its last command */
+        return;
+    }
+    memcpy(a->hold, counts, sizeof(int32_t) * m->n_joints);
 }
 
 /* HOLD on stale poses: back to RUN once they have been usable for stale_resume_periods in a row and

@@ -41,6 +41,7 @@ typedef struct {
     uint32_t rx_malformed;         /* frames in a known id range with a bad length or content */
     uint32_t commands, commands_refused;
     uint32_t planner_rejects;      /* planner steps that returned a non-ok status */
+    uint32_t commands_blocked;     /* planner commands kept off the bus: not finite, or outside the limits */
     uint32_t poses_bad_stamp;      /* poses stamped older than the pose timeout, or as far ahead */
     uint16_t loop_time_us;         /* SYNC to RPDOs sent, last period */
     uint16_t loop_time_max_us;

@@ -2,12 +2,12 @@
 
 #include <math.h>
 
-int32_t ks_to_counts(float q, int prismatic)
+int ks_to_counts(float q, int prismatic, int32_t *counts)
 {
     float c = q * (prismatic ? KS_COUNTS_PER_M : KS_COUNTS_PER_RAD);
-    if (!(c > -2147483520.0f)) return INT32_MIN; /* also NaN: the lowest value, never a silent 0 */
-    if (c > 2147483520.0f) return INT32_MAX;
-    return (int32_t)lrintf(c);
+    if (!(c >= -2147483520.0f && c <= 2147483520.0f)) return -1; /* also NaN and infinities */
+    *counts = (int32_t)lrintf(c);
+    return 0;
 }
 
 float ks_from_counts(int32_t counts, int prismatic)

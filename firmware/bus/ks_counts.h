@@ -12,8 +12,9 @@ extern "C" {
 #define KS_COUNTS_PER_RAD (KS_COUNTS_PER_REV / 6.28318531f)
 #define KS_COUNTS_PER_M 1000000.0f            /* 1 um per count: prismatic joints */
 
-/* Counts of a joint position (rad, or m when prismatic), rounded and saturated to INT32. */
-int32_t ks_to_counts(float q, int prismatic);
+/* Counts of a joint position (rad, or m when prismatic), rounded: 0, or -1 when q is not finite or
+ * its counts do not fit an INT32 (*counts is left as it was: no value is ever made up). */
+int ks_to_counts(float q, int prismatic, int32_t *counts);
 
 /* Joint position (rad, or m when prismatic) of a count value. */
 float ks_from_counts(int32_t counts, int prismatic);

@@ -34,7 +34,7 @@ void rig_init(loop_rig *r, const ks_model *m, const float *q0, uint32_t period_u
     for (int j = 0; j < m->n_joints; j++) {
         ks_drive_config c;
         ks_drive_config_joint(&c, m, j, 0.02, (uint32_t)j + 1u);
-        c.start_counts = ks_to_counts(q0[j], m->joints[j].type == KS_JOINT_PRISMATIC);
+        if (ks_to_counts(q0[j], m->joints[j].type == KS_JOINT_PRISMATIC, &c.start_counts) != 0) abort();
         ks_can_tx tx = {drive_send, &r->drive[j]};
         ks_drive_init(&r->drive[j], &c, tx, r->now_us);
     }

@@ -117,6 +117,35 @@ static void test_silent_drive(void **state)
     assert_int_equal(rig.app.state, KS_LINK_STATE_RUN);
 }
 
+/* The last line of defence: the planner's state corrupted (its previous command NaN, then far
+ * outside a joint's limits) makes it output what it promises never to. No such command reaches the
+ * bus: HOLD planner_error, counted, and every drive keeps its last command. */
+static void test_broken_planner_command(void **state)
+{
+    (void)state;
+    const ks_model *m = ks_robot_find("dual_arm_13");
+    const float corrupt[2] = {NAN, m->joints[5].upper + 0.5f};
+    start_rig();
+    for (int k = 0; k < 2; k++) {
+        rig_run(&rig, 300000u);
+        assert_int_equal(rig.app.state, KS_LINK_STATE_RUN);
+        int32_t before[13];
+        memcpy(before, rig.app.hold, sizeof before);
+        uint32_t blocked = rig.app.n.commands_blocked;
+        rig.app.pl.theta_cmd[5] = corrupt[k];
+        unsigned from = rig.n_log;
+        rig_run(&rig, 200000u);
+        assert_int_equal(rig.app.state, KS_LINK_STATE_HOLD);
+        assert_int_equal(rig.app.reason, KS_LINK_REASON_PLANNER_ERROR);
+        assert_int_equal(rig.app.n.commands_blocked, blocked + 1);
+        for (uint8_t node = 1; node <= 13; node++) assert_true(rpdo_targets_constant(from, node));
+        assert_memory_equal(rig.app.hold, before, sizeof before);
+        rig_send_command(&rig, KS_LINK_CMD_START); /* the planner restarts from the measured positions */
+        rig_run(&rig, 20000u);
+    }
+    assert_int_equal(rig.app.state, KS_LINK_STATE_RUN);
+}
+
 /* A foreign NMT stop: the drive stops its PDOs and reports "stopped" in its heartbeat. */
 static void test_nmt_stopped(void **state)
 {
@@ -323,6 +352,7 @@ int main(void)
         cmocka_unit_test_teardown(test_reach, teardown),
         cmocka_unit_test_teardown(test_watchdog_test_command, teardown),
         cmocka_unit_test_teardown(test_silent_drive, teardown),
+        cmocka_unit_test_teardown(test_broken_planner_command, teardown),
         cmocka_unit_test_teardown(test_nmt_stopped, teardown),
         cmocka_unit_test_teardown(test_heartbeat_lost, teardown),
         cmocka_unit_test_teardown(test_emcy_and_fault_reset, teardown),

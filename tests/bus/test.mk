@@ -6,7 +6,7 @@ BUSTEST_DIR := $(BUILD)/san/tests/bus
 BUSTEST_OBJS = $(call objs,san,$(BUS_SRC) $(LINK_SRC))
 BUSTEST_LDFLAGS := -fsanitize=address,undefined
 BUSTEST_CLI := $(BUSTEST_DIR)/codec_cli
-BUSTEST_CMOCKA := $(BUSTEST_DIR)/test_link $(BUSTEST_DIR)/test_link_fuzz $(BUSTEST_DIR)/test_time
+BUSTEST_CMOCKA := $(BUSTEST_DIR)/test_link $(BUSTEST_DIR)/test_link_fuzz $(BUSTEST_DIR)/test_time $(BUSTEST_DIR)/test_counts
 
 $(BUSTEST_CLI): $(BUSTEST_DIR)/codec_cli.o $(BUSTEST_OBJS)
 	$(CC) $(BUSTEST_LDFLAGS) $^ -o $@ -lm

@@ -642,7 +642,8 @@ void ks_drive_config_joint(ks_drive_config *c, const ks_model *m, int joint, dou
     float start = 0.0f; /* zero, or the nearest limit when zero is outside */
     if (jt->lower < jt->upper && jt->lower > 0.0f) start = jt->lower;
     if (jt->lower < jt->upper && jt->upper < 0.0f) start = jt->upper;
-    c->start_counts = ks_to_counts(start, c->prismatic);
+    c->start_counts = 0;
+    (void)ks_to_counts(start, c->prismatic, &c->start_counts); /* a limit of the model: always fits */
     c->seed = seed;
 }
 

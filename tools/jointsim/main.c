@@ -420,7 +420,8 @@ int main(int argc, char **argv)
     for (int j = 0; j < n; j++) {
         ks_drive_config cfg;
         ks_drive_config_joint(&cfg, m, j, tau, (uint32_t)seed);
-        if (n_start) cfg.start_counts = ks_to_counts((float)start[j], cfg.prismatic);
+        if (n_start && ks_to_counts((float)start[j], cfg.prismatic, &cfg.start_counts) != 0)
+            die(EXIT_USAGE, "--start: %g for drive %d is beyond the INT32 position range", start[j], j + 1);
         ks_drive_init(&drives[j], &cfg, tx, now_us());
         snap[j].nmt = drives[j].nmt;
         snap[j].state = drives[j].state;
