@@ -15,7 +15,7 @@ static int enqueue(loop_rig *r, const ks_can_frame *f, uint8_t from)
     return 0;
 }
 
-static int app_send(void *ctx, const ks_can_frame *f) { return enqueue(ctx, f, 0); }
+static int app_send(void *ctx, const ks_can_frame *f) { return enqueue(ctx, f, BUS_FROM_APP); }
 
 /* drives send with their node as the source: the context is the drive, the rig is found from it */
 static loop_rig *the_rig;
@@ -60,13 +60,13 @@ static void host_take(loop_rig *r, const ks_can_frame *f)
 static void deliver(loop_rig *r)
 {
     while (r->head != r->tail) {
-        rig_frame rf = r->q[r->head];
+        bus_frame rf = r->q[r->head];
         r->head = (r->head + 1) % RIG_QUEUE;
         if (r->n_log < RIG_LOG) r->log[r->n_log++] = rf;
-        if (rf.from != 0) ks_app_on_frame(&r->app, &rf.f, r->now_us);
+        if (rf.from != BUS_FROM_APP) ks_app_on_frame(&r->app, &rf.f, r->now_us);
         for (int j = 0; j < r->m->n_joints; j++)
             if (rf.from != r->drive[j].cfg.node) ks_drive_on_frame(&r->drive[j], &rf.f, r->now_us);
-        if (rf.from != 255) host_take(r, &rf.f);
+        if (rf.from != BUS_FROM_HOST) host_take(r, &rf.f);
     }
 }
 
@@ -78,7 +78,7 @@ static void host_poses(loop_rig *r)
     r->pose.stamp_us = r->now_us;
     ks_can_frame f[4];
     if (ks_link_enc_pose(f, &r->pose) == 0)
-        for (int k = 0; k < 4; k++) enqueue(r, &f[k], 255);
+        for (int k = 0; k < 4; k++) enqueue(r, &f[k], BUS_FROM_HOST);
 }
 
 void rig_run(loop_rig *r, uint32_t us)
@@ -114,7 +114,7 @@ void rig_send_task(loop_rig *r, const ks_pose *grasp)
         for (uint8_t field = 0; field < KS_LINK_N_FIELDS; field++) {
             ks_link_task t = {i, 0, field, r->m->n_ees, v[field]};
             ks_can_frame f;
-            if (ks_link_enc_task(&f, &t) == 0) enqueue(r, &f, 255);
+            if (ks_link_enc_task(&f, &t) == 0) enqueue(r, &f, BUS_FROM_HOST);
         }
     }
 }
@@ -123,9 +123,9 @@ void rig_send_command(loop_rig *r, uint8_t command)
 {
     ks_link_command c = {command, 0, 0, 0, 0.0f};
     ks_can_frame f;
-    if (ks_link_enc_command(&f, &c) == 0) enqueue(r, &f, 255);
+    if (ks_link_enc_command(&f, &c) == 0) enqueue(r, &f, BUS_FROM_HOST);
 }
 
-void rig_send_raw(loop_rig *r, const ks_can_frame *f) { enqueue(r, f, 255); }
+void rig_send_raw(loop_rig *r, const ks_can_frame *f) { enqueue(r, f, BUS_FROM_HOST); }
 
 void rig_free(loop_rig *r) { free(r->log); }

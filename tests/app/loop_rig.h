@@ -6,6 +6,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "bus_frame.h"
 #include "drive.h"
 #include "ks_app.h"
 
@@ -13,17 +14,12 @@
 #define RIG_LOG 200000
 
 typedef struct {
-    ks_can_frame f;
-    uint8_t from;   /* 0 app, 1..24 drive node, 255 host */
-} rig_frame;
-
-typedef struct {
     const ks_model *m;
     ks_app app;
     ks_drive drive[KS_BUS_MAX_NODE];
-    rig_frame q[RIG_QUEUE];
+    bus_frame q[RIG_QUEUE];
     unsigned head, tail;
-    rig_frame *log;        /* every frame delivered, in order (heap: test code) */
+    bus_frame *log;        /* every frame delivered, in order (heap: test code) */
     unsigned n_log;
     uint32_t now_us, next_period_us, period_us;
     /* the test host */
