@@ -9,10 +9,12 @@ CXX := g++
 FW_WARN := -std=c11 -Wall -Wextra -Werror -Wdouble-promotion -Wconversion -Wshadow
 HOST_CXXFLAGS := -std=c++17 -Wall -Wextra -Werror -isystem /usr/include/eigen3
 INCLUDES := -Ifirmware/core -I$(BUILD)/gen
-# rel: optimized host build (demo, bench); san: ASan + UBSan host build (tests)
+# rel: optimized host build (demo, bench); san: ASan + UBSan host build (tests); tsan: ThreadSanitizer
+# build (the tests of code shared by two threads, or an interrupt and the loop)
 VFLAGS_rel := -O2 -g
 VFLAGS_san := -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-VARIANTS := rel san
+VFLAGS_tsan := -O1 -g -fsanitize=thread -fno-omit-frame-pointer
+VARIANTS := rel san tsan
 
 DEPS_STAMP := $(BUILD)/.deps.stamp
 $(DEPS_STAMP): tools/deps/install.sh tools/deps/debian-packages.txt tools/deps/python-requirements.txt tools/hil/fetch-kernel.sh

@@ -25,7 +25,7 @@ static void test_fifo_full_empty(void **state)
     (void)state;
     static ks_ring r;
     static ks_can_frame slots[N];
-    ks_ring_init(&r, slots, sizeof slots[0], N);
+    KS_RING_INIT(&r, slots, N);
     ks_can_frame f;
     assert_int_equal(ks_ring_take(&r, &f), 0);
     for (uint32_t k = 0; k < N; k++) {
@@ -50,7 +50,7 @@ static void test_interleaved_across_wrap(void **state)
     (void)state;
     static ks_ring r;
     static ks_can_frame slots[N];
-    ks_ring_init(&r, slots, sizeof slots[0], N);
+    KS_RING_INIT(&r, slots, N);
     r.head = r.tail = 0xFFFFFF00u;
     srand(5);
     uint32_t put = 0, taken = 0, refused = 0;
@@ -84,7 +84,7 @@ static void test_bytes_all_or_none(void **state)
     (void)state;
     static ks_ring r;
     static uint8_t buf[16];
-    ks_ring_init(&r, buf, 1u, sizeof buf);
+    KS_RING_INIT(&r, buf, sizeof buf);
     r.head = r.tail = 0xFFFFFFF8u; /* the copy wraps the storage and the indices wrap too */
     assert_int_equal(ks_ring_put(&r, "abcdefghij", 10u), 0);
     assert_true(ks_ring_room(&r, 6u));

@@ -75,8 +75,8 @@ int ks_bxcan_init(ks_bxcan *d, ks_bxcan_regs *r, const ks_bxcan_timing *t, const
     d->pend_tx = pend_tx;
     d->settle = settle;
     d->ctx = ctx;
-    ks_ring_init(&d->tx, d->tx_slot, sizeof d->tx_slot[0], KS_BXCAN_RING);
-    ks_ring_init(&d->rx, d->rx_slot, sizeof d->rx_slot[0], KS_BXCAN_RING);
+    KS_RING_INIT(&d->tx, d->tx_slot, KS_BXCAN_RING);
+    KS_RING_INIT(&d->rx, d->rx_slot, KS_BXCAN_RING);
     if (n == 0 || n > KS_BXCAN_MAX_ACCEPT) return -1;
     r->MCR = MCR_INRQ; /* leaves sleep, requests initialisation; debug freeze, ABOM, NART, TXFP cleared */
     if (wait_inak(d, true) != 0) return -1;

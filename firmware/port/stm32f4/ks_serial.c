@@ -11,8 +11,8 @@ void ks_serial_init(ks_serial *s, ks_usart_regs *u, uint32_t pclk_hz, uint32_t b
     s->u = u;
     s->pend = pend;
     s->ctx = ctx;
-    ks_ring_init(&s->rx, s->rx_buf, 1u, KS_SERIAL_RING);
-    ks_ring_init(&s->tx, s->tx_buf, 1u, KS_SERIAL_RING);
+    KS_RING_INIT(&s->rx, s->rx_buf, KS_SERIAL_RING);
+    KS_RING_INIT(&s->tx, s->tx_buf, KS_SERIAL_RING);
     s->rx_overruns = s->rx_dropped = 0;
     ks_usart_init(u, pclk_hz, baud);
     u->CR1 |= CR1_RXNEIE;
