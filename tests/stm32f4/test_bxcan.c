@@ -1,7 +1,7 @@
 /* The bxCAN driver (firmware/port/stm32f4/ks_bxcan.c) against a register model in RAM: the
  * initialisation sequence and register values worked out by hand from RM0090, the acceptance filters
  * evaluated the way the hardware matches them for every standard id, mailbox use in request order,
- * FIFO 0 reads, overruns, and the bus-off recovery sequence. */
+ * FIFO 0 reads, overruns, and the bus-off recovery sequence, a step per poll that never waits. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -20,11 +20,13 @@ typedef struct {
     uint32_t mcr_log[16];
     int n_mcr;
     int pended;
+    int settles; /* calls of settle: the driver waiting for the controller */
 } model;
 
 static void settle(void *ctx)
 {
     model *m = ctx;
+    m->settles++;
     if (m->n_mcr < 16 && (m->n_mcr == 0 || m->mcr_log[m->n_mcr - 1] != m->r.MCR)) m->mcr_log[m->n_mcr++] = m->r.MCR;
     if (!m->inak_follows) return;
     if (m->r.MCR & 1u) m->r.MSR |= 1u;
@@ -252,6 +254,16 @@ static void test_fifo0_reads(void **state)
     assert_int_equal(d.n.rx, KS_BXCAN_RING + 4);
 }
 
+#define ESR_BOFF 0x4u
+
+/* One ks_bxcan_poll, which must not wait for the controller: no settle call during it. */
+static void poll(model *m, ks_bxcan *d, uint32_t now_us)
+{
+    int settles = m->settles;
+    ks_bxcan_poll(d, now_us);
+    assert_int_equal(m->settles, settles);
+}
+
 static void test_bus_off_recovery(void **state)
 {
     (void)state;
@@ -259,7 +271,7 @@ static void test_bus_off_recovery(void **state)
     static ks_bxcan d;
     assert_int_equal(start(&m, &d), 0);
     m.r.ESR = 0xFF000000u | 0x00F80000u | (3u << 4) | 0x7u; /* REC 255, TEC 248, stuff error, BOFF EPVF EWGF */
-    ks_bxcan_poll(&d, 1000);
+    poll(&m, &d, 1000);
     assert_int_equal(d.n.bus_off, 1);
     assert_int_equal(d.n.tec, 248);
     assert_int_equal(d.n.rec, 255);
@@ -272,33 +284,78 @@ static void test_bus_off_recovery(void **state)
     m.r.tx[0].TIR = 0;
     ks_bxcan_tx_isr(&d);
     assert_int_equal(m.r.tx[0].TIR, 0);
-    /* before the holdoff: nothing; after: enter and leave initialisation, then transmit again */
+    /* before the holdoff: nothing; after: INRQ set (TXFP kept), and the poll returns at once */
     int pended = m.pended;
     m.n_mcr = 0;
-    ks_bxcan_poll(&d, 1000 + KS_BXCAN_BUS_OFF_HOLDOFF_US - 1);
-    assert_int_equal(m.n_mcr, 0);
+    poll(&m, &d, 1000 + KS_BXCAN_BUS_OFF_HOLDOFF_US - 1);
+    assert_int_equal(m.r.MCR, 0x4u);
+    poll(&m, &d, 1000 + KS_BXCAN_BUS_OFF_HOLDOFF_US);
+    assert_int_equal(m.r.MCR, 0x5u);
     assert_int_equal(d.n.recoveries, 0);
+    /* the controller answers between passes: INAK, then INRQ cleared; INAK clears, but BOFF stays
+     * set until 128 x 11 recessive bits: not back yet, and not a second bus-off */
+    settle(&m);
+    poll(&m, &d, 1000 + KS_BXCAN_BUS_OFF_HOLDOFF_US + 1000);
+    assert_int_equal(m.r.MCR, 0x4u);
+    settle(&m);
+    poll(&m, &d, 1000 + KS_BXCAN_BUS_OFF_HOLDOFF_US + 2000);
+    assert_int_equal(d.n.recoveries, 0);
+    assert_int_equal(d.n.bus_off, 1);
+    assert_int_equal(m.pended, pended);
+    ks_bxcan_tx_isr(&d);
+    assert_int_equal(m.r.tx[0].TIR, 0);
+    /* BOFF clears: back on the bus, transmitting again */
     m.r.ESR = 0;
-    ks_bxcan_poll(&d, 1000 + KS_BXCAN_BUS_OFF_HOLDOFF_US);
+    poll(&m, &d, 1000 + KS_BXCAN_BUS_OFF_HOLDOFF_US + 3000);
     assert_int_equal(d.n.recoveries, 1);
-    assert_true(m.n_mcr >= 2);
-    assert_int_equal(m.mcr_log[0], 0x5u); /* INRQ set (TXFP kept) */
-    assert_int_equal(m.mcr_log[m.n_mcr - 1], 0x4u);
+    assert_int_equal(d.n.bus_off, 1);
+    assert_int_equal(m.mcr_log[0], 0x5u);
+    assert_int_equal(m.mcr_log[1], 0x4u);
     assert_int_equal(m.pended, pended + 1);
     ks_bxcan_tx_isr(&d);
     assert_int_equal(m.r.tx[0].TIR, 0x201u << 21 | 1u);
-    /* a recovery the controller does not answer is counted and tried again a holdoff later */
-    m.r.ESR = 0x4u;
-    ks_bxcan_poll(&d, 500000);
+    /* a recovery the controller does not answer: no waiting in any pass; counted after the timeout,
+     * INRQ cleared, and tried again after another holdoff */
+    m.r.ESR = ESR_BOFF;
+    poll(&m, &d, 500000);
     assert_int_equal(d.n.bus_off, 2);
     m.inak_follows = 0;
-    ks_bxcan_poll(&d, 500000 + KS_BXCAN_BUS_OFF_HOLDOFF_US);
+    poll(&m, &d, 500000 + KS_BXCAN_BUS_OFF_HOLDOFF_US);
+    assert_int_equal(m.r.MCR, 0x5u);
+    settle(&m);
+    poll(&m, &d, 500000 + KS_BXCAN_BUS_OFF_HOLDOFF_US + KS_BXCAN_RECOVERY_TIMEOUT_US - 1);
+    assert_int_equal(d.n.recovery_failed, 0);
+    poll(&m, &d, 500000 + KS_BXCAN_BUS_OFF_HOLDOFF_US + KS_BXCAN_RECOVERY_TIMEOUT_US);
     assert_int_equal(d.n.recovery_failed, 1);
+    assert_int_equal(m.r.MCR, 0x4u);
     m.inak_follows = 1;
-    ks_bxcan_poll(&d, 500000 + KS_BXCAN_BUS_OFF_HOLDOFF_US + 1000);
-    assert_int_equal(d.n.recoveries, 1);
-    ks_bxcan_poll(&d, 500000 + 2 * KS_BXCAN_BUS_OFF_HOLDOFF_US);
+    uint32_t again = 500000 + 2 * KS_BXCAN_BUS_OFF_HOLDOFF_US + KS_BXCAN_RECOVERY_TIMEOUT_US;
+    poll(&m, &d, again - 1);
+    assert_int_equal(m.r.MCR, 0x4u);
+    poll(&m, &d, again);
+    settle(&m);
+    poll(&m, &d, again + 1000);
+    settle(&m);
+    m.r.ESR = 0;
+    poll(&m, &d, again + 2000);
     assert_int_equal(d.n.recoveries, 2);
+    assert_int_equal(d.n.bus_off, 2);
+}
+
+/* The clock wraps during the holdoff: it still lasts KS_BXCAN_BUS_OFF_HOLDOFF_US. */
+static void test_bus_off_holdoff_across_the_wrap(void **state)
+{
+    (void)state;
+    static model m;
+    static ks_bxcan d;
+    assert_int_equal(start(&m, &d), 0);
+    uint32_t t0 = 0xFFFFFFFFu - 40000u;
+    m.r.ESR = ESR_BOFF;
+    poll(&m, &d, t0);
+    poll(&m, &d, t0 + KS_BXCAN_BUS_OFF_HOLDOFF_US - 1u);
+    assert_int_equal(m.r.MCR, 0x4u);
+    poll(&m, &d, t0 + KS_BXCAN_BUS_OFF_HOLDOFF_US);
+    assert_int_equal(m.r.MCR, 0x5u);
 }
 
 int main(void)
@@ -312,6 +369,7 @@ int main(void)
         cmocka_unit_test(test_tx_ring_full_refuses),
         cmocka_unit_test(test_fifo0_reads),
         cmocka_unit_test(test_bus_off_recovery),
+        cmocka_unit_test(test_bus_off_holdoff_across_the_wrap),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

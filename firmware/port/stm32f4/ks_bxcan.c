@@ -113,7 +113,7 @@ void ks_bxcan_tx_isr(ks_bxcan *d)
         done |= TSR_RQCP(m);
     }
     if (done) r->TSR = done; /* write 1 to clear RQCP (and with it TXOK, ALST, TERR) */
-    if (d->in_bus_off) return;
+    if (atomic_load_explicit(&d->in_bus_off, memory_order_acquire)) return;
     for (unsigned m = 0; m < 3u; m++) {
         ks_can_frame f;
         if (!(tsr & TSR_TME(m)) || ks_ring_take(&d->tx, &f) != 1) continue;
@@ -154,6 +154,16 @@ void ks_bxcan_rx0_isr(ks_bxcan *d)
     }
 }
 
+/* A recovery step the controller has not answered in time: counted, and another hold-off. */
+static void recovery_timeout(ks_bxcan *d, uint32_t now_us)
+{
+    if (!ks_age_reached(&d->since, now_us, KS_BXCAN_RECOVERY_TIMEOUT_US)) return;
+    d->r->MCR &= ~MCR_INRQ;
+    d->n.recovery_failed++;
+    ks_age_restart(&d->since, now_us, 0);
+    d->bus = KS_BXCAN_BUS_OFF;
+}
+
 void ks_bxcan_poll(ks_bxcan *d, uint32_t now_us)
 {
     ks_bxcan_regs *r = d->r;
@@ -162,25 +172,37 @@ void ks_bxcan_poll(ks_bxcan *d, uint32_t now_us)
     d->n.rec = (uint8_t)(esr >> 24);
     d->n.lec = (uint8_t)((esr >> 4) & 7u);
     d->n.error_passive = (esr & ESR_EPVF) != 0;
-    if (!d->in_bus_off) {
+    switch (d->bus) {
+    case KS_BXCAN_ON_BUS:
         if (!(esr & ESR_BOFF)) return;
-        d->in_bus_off = true;
-        d->bus_off_us = now_us;
+        atomic_store_explicit(&d->in_bus_off, true, memory_order_release);
         d->n.bus_off++;
+        ks_age_restart(&d->since, now_us, 0);
+        d->bus = KS_BXCAN_BUS_OFF;
+        return;
+    case KS_BXCAN_BUS_OFF:
+        if (!ks_age_reached(&d->since, now_us, KS_BXCAN_BUS_OFF_HOLDOFF_US)) return;
+        r->MCR |= MCR_INRQ;
+        ks_age_restart(&d->since, now_us, 0);
+        d->bus = KS_BXCAN_INIT_ENTER;
+        return;
+    case KS_BXCAN_INIT_ENTER:
+        if (!(r->MSR & MSR_INAK)) {
+            recovery_timeout(d, now_us);
+            return;
+        }
+        r->MCR &= ~MCR_INRQ; /* the controller rejoins after 128 x 11 recessive bits; BOFF stays set until then */
+        d->bus = KS_BXCAN_INIT_LEAVE;
+        return;
+    case KS_BXCAN_INIT_LEAVE:
+        if ((r->MSR & MSR_INAK) || (esr & ESR_BOFF)) {
+            recovery_timeout(d, now_us);
+            return;
+        }
+        d->bus = KS_BXCAN_ON_BUS;
+        d->n.recoveries++;
+        atomic_store_explicit(&d->in_bus_off, false, memory_order_release);
+        if (d->pend_tx) d->pend_tx(d->ctx); /* mailboxes were idle: start on the queued frames */
         return;
     }
-    if ((uint32_t)(now_us - d->bus_off_us) < KS_BXCAN_BUS_OFF_HOLDOFF_US) return;
-    /* enter and leave initialisation: the controller rejoins after 128 x 11 recessive bits */
-    r->MCR |= MCR_INRQ;
-    int ok = wait_inak(d, true) == 0;
-    r->MCR &= ~MCR_INRQ;
-    ok = ok && wait_inak(d, false) == 0;
-    if (!ok) {
-        d->n.recovery_failed++;
-        d->bus_off_us = now_us; /* try again after another holdoff */
-        return;
-    }
-    d->in_bus_off = false;
-    d->n.recoveries++;
-    if (d->pend_tx) d->pend_tx(d->ctx); /* mailboxes were idle: start on the queued frames */
 }

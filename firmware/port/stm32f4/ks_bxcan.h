@@ -5,12 +5,14 @@
 #ifndef KS_BXCAN_H
 #define KS_BXCAN_H
 
+#include <stdatomic.h>
 #include <stdbool.h>
 #include <stdint.h>
 
 #include "ks_bxcan_timing.h"
 #include "ks_can.h"
 #include "ks_ring.h"
+#include "ks_time.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -52,6 +54,7 @@ extern const unsigned ks_bxcan_firmware_ids_n;
 
 #define KS_BXCAN_MAX_ACCEPT 28u /* two 16-bit rules per filter bank, CAN1's 14 banks */
 #define KS_BXCAN_BUS_OFF_HOLDOFF_US 100000u
+#define KS_BXCAN_RECOVERY_TIMEOUT_US 100000u /* from INRQ set to back on the bus; then another hold-off */
 #define KS_BXCAN_RING 64u /* frames each way between the interrupts and the loop, a power of two */
 
 typedef struct {
@@ -65,16 +68,25 @@ typedef struct {
     bool error_passive;
 } ks_bxcan_counters;
 
+/* Where the controller stands, for ks_bxcan_poll's recovery: one step per call, no waiting. */
+typedef enum {
+    KS_BXCAN_ON_BUS,     /* error active or passive */
+    KS_BXCAN_BUS_OFF,    /* the hold-off */
+    KS_BXCAN_INIT_ENTER, /* INRQ set: waiting for INAK */
+    KS_BXCAN_INIT_LEAVE, /* INRQ cleared: waiting for INAK to clear and BOFF with it (128 x 11 recessive bits) */
+} ks_bxcan_bus;
+
 typedef struct {
     ks_bxcan_regs *r;
     ks_ring tx;                  /* main loop -> TX interrupt */
     ks_ring rx;                  /* RX interrupt -> main loop */
     ks_can_frame tx_slot[KS_BXCAN_RING], rx_slot[KS_BXCAN_RING];
     void (*pend_tx)(void *ctx);  /* makes the TX interrupt run (NVIC set-pending); the only mailbox writer */
-    void (*settle)(void *ctx);   /* called while waiting for the controller: a model's step, NULL on hardware */
+    void (*settle)(void *ctx);   /* ks_bxcan_init's waits call it: a model's step, NULL on hardware */
     void *ctx;
-    bool in_bus_off;
-    uint32_t bus_off_us;         /* when bus-off was seen */
+    atomic_bool in_bus_off;      /* main loop -> TX interrupt: from bus-off until back on the bus, fill no mailbox */
+    ks_bxcan_bus bus;            /* main loop only */
+    ks_age since;                /* main loop only: since the bus-off (hold-off), or the recovery's start (timeout) */
     ks_bxcan_counters n;
 } ks_bxcan;
 
@@ -97,7 +109,9 @@ void ks_bxcan_tx_isr(ks_bxcan *d);
 void ks_bxcan_rx0_isr(ks_bxcan *d);
 
 /* Main loop: reads the error counters; in bus-off, recovers KS_BXCAN_BUS_OFF_HOLDOFF_US later by
- * entering and leaving initialisation (RM0090 32.7.6 with ABOM = 0), then restarts transmission. */
+ * entering and leaving initialisation (RM0090 32.7.6 with ABOM = 0), one step per call (it never waits
+ * for the controller), and once BOFF has cleared restarts transmission. A recovery not through within
+ * KS_BXCAN_RECOVERY_TIMEOUT_US is counted and tried again after another hold-off. */
 void ks_bxcan_poll(ks_bxcan *d, uint32_t now_us);
 
 #ifdef __cplusplus
