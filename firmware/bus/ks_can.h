@@ -2,6 +2,7 @@
 #ifndef KS_CAN_H
 #define KS_CAN_H
 
+#include <stdbool.h>
 #include <stdint.h>
 
 #ifdef __cplusplus
@@ -42,6 +43,16 @@ typedef struct {
 #define KS_ID_FW_EE 0x6A1u
 #define KS_ID_FW_LOOP 0x6A2u
 #define KS_ID_FW_FAULT 0x6A3u
+
+/* Period-bound: the frames that act at one SYNC instant and are wrong at any other. A SYNC makes
+ * every drive apply its last RPDO1 and sample its TPDO1; an RPDO1 (transmission type 1) is the target
+ * for the next SYNC. Sent a period late, either moves the drives to an old target at the wrong
+ * instant, so a port drops them once a new period has started (docs/firmware.md#period-bound-frames).
+ * The rest (NMT, SDO, the host link's status, EE, loop and fault frames) is still right when late. */
+static inline bool ks_can_period_bound(uint32_t id)
+{
+    return id == KS_ID_SYNC || (id > KS_ID_RPDO1 && id <= KS_ID_RPDO1 + KS_BUS_MAX_NODE);
+}
 
 /* Little-endian field access used by every codec. */
 static inline void ks_put_u16(uint8_t *p, uint16_t v) { p[0] = (uint8_t)v; p[1] = (uint8_t)(v >> 8); }

@@ -1,12 +1,13 @@
 # tests/bus: the bus codecs against firmware/bus/kinsync.dbc (cantools, both directions, every
 # message), link reassembly / task setup (CMocka), a 10^5-frame fuzz of every decoder and the time
-# base across the clock wrap.
+# base across the clock wrap; which frames are period-bound.
 # ASan + UBSan variant; run from the repo root.
 BUSTEST_DIR := $(BUILD)/san/tests/bus
 BUSTEST_OBJS = $(call objs,san,$(BUS_SRC) $(LINK_SRC))
 BUSTEST_LDFLAGS := -fsanitize=address,undefined
 BUSTEST_CLI := $(BUSTEST_DIR)/codec_cli
-BUSTEST_CMOCKA := $(BUSTEST_DIR)/test_link $(BUSTEST_DIR)/test_link_fuzz $(BUSTEST_DIR)/test_time $(BUSTEST_DIR)/test_counts
+BUSTEST_CMOCKA := $(BUSTEST_DIR)/test_link $(BUSTEST_DIR)/test_link_fuzz $(BUSTEST_DIR)/test_time \
+                  $(BUSTEST_DIR)/test_counts $(BUSTEST_DIR)/test_period_bound
 
 $(BUSTEST_CLI): $(BUSTEST_DIR)/codec_cli.o $(BUSTEST_OBJS)
 	$(CC) $(BUSTEST_LDFLAGS) $^ -o $@ -lm

@@ -1,7 +1,8 @@
 /* The bxCAN driver (firmware/port/stm32f4/ks_bxcan.c) against a register model in RAM: the
  * initialisation sequence and register values worked out by hand from RM0090, the acceptance filters
  * evaluated the way the hardware matches them for every standard id, mailbox use in request order,
- * FIFO 0 reads, overruns, and the bus-off recovery sequence, a step per poll that never waits. */
+ * FIFO 0 reads, overruns, the bus-off recovery sequence, a step per poll that never waits, and the
+ * past periods' SYNC and RPDOs dropped at a period start (aborted in their mailboxes). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -264,6 +265,16 @@ static void poll(model *m, ks_bxcan *d, uint32_t now_us)
     assert_int_equal(m->settles, settles);
 }
 
+/* From INRQ set (at t): the controller answers every step between two passes and rejoins. */
+static void rejoin(model *m, ks_bxcan *d, uint32_t t)
+{
+    settle(m);
+    poll(m, d, t + 1000);
+    settle(m);
+    m->r.ESR = 0;
+    poll(m, d, t + 2000);
+}
+
 static void test_bus_off_recovery(void **state)
 {
     (void)state;
@@ -278,7 +289,7 @@ static void test_bus_off_recovery(void **state)
     assert_int_equal(d.n.lec, 3);
     assert_true(d.n.error_passive);
     /* in bus-off the TX interrupt leaves the mailboxes alone */
-    ks_can_frame f = frame(0x201, 8);
+    ks_can_frame f = frame(0x601, 8); /* an SDO request: not period-bound, it survives the recovery */
     ks_bxcan_send(&d, &f);
     m.r.TSR = TME_ALL;
     m.r.tx[0].TIR = 0;
@@ -292,6 +303,8 @@ static void test_bus_off_recovery(void **state)
     poll(&m, &d, 1000 + KS_BXCAN_BUS_OFF_HOLDOFF_US);
     assert_int_equal(m.r.MCR, 0x5u);
     assert_int_equal(d.n.recoveries, 0);
+    assert_int_equal(m.pended, ++pended); /* the recovery's start ends the epoch: the interrupt drops the cut period */
+    ks_bxcan_tx_isr(&d);
     /* the controller answers between passes: INAK, then INRQ cleared; INAK clears, but BOFF stays
      * set until 128 x 11 recessive bits: not back yet, and not a second bus-off */
     settle(&m);
@@ -313,7 +326,8 @@ static void test_bus_off_recovery(void **state)
     assert_int_equal(m.mcr_log[1], 0x4u);
     assert_int_equal(m.pended, pended + 1);
     ks_bxcan_tx_isr(&d);
-    assert_int_equal(m.r.tx[0].TIR, 0x201u << 21 | 1u);
+    assert_int_equal(m.r.tx[0].TIR, 0x601u << 21 | 1u);
+    assert_int_equal(d.n.tx_stale, 0);
     /* a recovery the controller does not answer: no waiting in any pass; counted after the timeout,
      * INRQ cleared, and tried again after another holdoff */
     m.r.ESR = ESR_BOFF;
@@ -333,11 +347,7 @@ static void test_bus_off_recovery(void **state)
     poll(&m, &d, again - 1);
     assert_int_equal(m.r.MCR, 0x4u);
     poll(&m, &d, again);
-    settle(&m);
-    poll(&m, &d, again + 1000);
-    settle(&m);
-    m.r.ESR = 0;
-    poll(&m, &d, again + 2000);
+    rejoin(&m, &d, again);
     assert_int_equal(d.n.recoveries, 2);
     assert_int_equal(d.n.bus_off, 2);
 }
@@ -358,6 +368,130 @@ static void test_bus_off_holdoff_across_the_wrap(void **state)
     assert_int_equal(m.r.MCR, 0x5u);
 }
 
+#define SYNC 0x080u
+#define SDO_REQUEST 0x601u
+#define RPDO(node) (0x200u + (node))
+#define FW_STATUS 0x6A0u
+#define TSR_ABRQ(m) (0x80u << (8u * (m)))
+#define TSR_TME(m) (1u << (26u + (m)))
+#define TSR_DONE(m, ok) ((1u << (8u * (m))) | ((ok) ? 2u << (8u * (m)) : 0u) | TSR_TME(m)) /* RQCP, TXOK, TME */
+
+static void send(ks_bxcan *d, uint32_t id, uint8_t tag)
+{
+    ks_can_frame f = {id, 1, {tag}};
+    assert_int_equal(ks_bxcan_send(d, &f), 0);
+}
+
+/* what mailbox b holds: id, and the first data byte */
+static void assert_mailbox(const model *m, unsigned b, uint32_t id, uint8_t tag)
+{
+    assert_int_equal(m->r.tx[b].TIR, id << 21 | 1u);
+    assert_int_equal(m->r.tx[b].TDLR & 0xFFu, tag);
+}
+
+/* A period's frames as the app sends them: SYNC, the RPDO1s, its status. */
+static void send_period(ks_bxcan *d, uint8_t period)
+{
+    send(d, SYNC, period);
+    for (uint32_t node = 1; node <= 3; node++) send(d, RPDO(node), period);
+    send(d, FW_STATUS, period);
+}
+
+/* Issue 11: in bus-off the ring kept filling with SYNC and RPDOs, and after the recovery the old
+ * targets went out in a burst. Now each period start drops the past periods' SYNC and RPDOs, in the
+ * ring and in pending mailboxes (aborted), and only the other frames wait for the bus. */
+static void test_bus_off_drops_past_periods(void **state)
+{
+    (void)state;
+    static model m;
+    static ks_bxcan d;
+    assert_int_equal(start(&m, &d), 0);
+    /* period 0: SYNC, RPDO 1 and an SDO request in the mailboxes, then bus-off: they stay pending */
+    ks_bxcan_new_period(&d);
+    send(&d, SYNC, 0);
+    send(&d, RPDO(1), 0);
+    send(&d, SDO_REQUEST, 0);
+    m.r.TSR = TME_ALL;
+    ks_bxcan_tx_isr(&d);
+    m.r.TSR = 0;
+    m.r.ESR = ESR_BOFF;
+    poll(&m, &d, 1000);
+    assert_int_equal(d.n.bus_off, 1);
+    /* period 1 starts: the interrupt aborts the SYNC's and the RPDO's mailboxes, not the SDO's */
+    ks_bxcan_new_period(&d);
+    send_period(&d, 1);
+    ks_bxcan_tx_isr(&d);
+    assert_int_equal(m.r.TSR, TSR_ABRQ(0) | TSR_ABRQ(1));
+    m.r.TSR = TSR_DONE(0, 0) | TSR_DONE(1, 0); /* aborted: RQCP without TXOK, empty */
+    ks_bxcan_tx_isr(&d);
+    assert_int_equal(d.n.tx_stale, 2);
+    assert_int_equal(d.n.tx_failed, 0);
+    assert_int_equal(m.r.TSR, 0x0101u); /* wrote RQCP0, RQCP1 */
+    /* periods 2, 3, 4 (an SDO request queued in 3): each drops the SYNC and RPDOs of the one before */
+    for (uint8_t p = 2; p <= 4; p++) {
+        ks_bxcan_new_period(&d);
+        if (p == 3) send(&d, SDO_REQUEST + 1u, 3);
+        send_period(&d, p);
+        m.r.TSR = TSR_TME(0) | TSR_TME(1);
+        ks_bxcan_tx_isr(&d);
+        assert_int_equal(d.n.tx_stale, 2u + 4u * (p - 1u));
+    }
+    assert_int_equal(ks_ring_count(&d.tx), 4u + 1u + 4u); /* four statuses, the SDO, period 4's SYNC and RPDOs */
+    /* the recovery starts: period 4's SYNC and RPDOs go too (they would be late) */
+    poll(&m, &d, 1000 + KS_BXCAN_BUS_OFF_HOLDOFF_US);
+    ks_bxcan_tx_isr(&d);
+    assert_int_equal(d.n.tx_stale, 18);
+    rejoin(&m, &d, 1000 + KS_BXCAN_BUS_OFF_HOLDOFF_US);
+    assert_int_equal(d.n.recoveries, 1);
+    /* back on the bus: only what is not period-bound goes out, in order */
+    m.r.TSR = TSR_TME(0) | TSR_TME(1);
+    ks_bxcan_tx_isr(&d);
+    assert_mailbox(&m, 0, FW_STATUS, 1);
+    assert_mailbox(&m, 1, FW_STATUS, 2);
+    assert_mailbox(&m, 2, SDO_REQUEST, 0); /* pending since before the bus-off */
+    m.r.TSR = TSR_DONE(0, 1) | TSR_DONE(1, 1) | TSR_DONE(2, 1);
+    ks_bxcan_tx_isr(&d);
+    assert_mailbox(&m, 0, SDO_REQUEST + 1u, 3);
+    assert_mailbox(&m, 1, FW_STATUS, 3);
+    assert_mailbox(&m, 2, FW_STATUS, 4);
+    assert_int_equal(ks_ring_count(&d.tx), 0);
+    assert_int_equal(d.n.tx_ok, 3);
+    assert_int_equal(d.n.tx_stale, 18);
+}
+
+/* Without a bus-off: the bus (or the loop) fell behind, and a period starts with frames of the last
+ * one still queued. Those SYNC and RPDOs are dropped; what the new period sends, from its start on,
+ * goes. An abort that comes too late (the mailbox was already on the bus) counts as sent. The epoch
+ * wraps past 2^32 here. */
+static void test_new_period_drops_what_the_last_one_left(void **state)
+{
+    (void)state;
+    static model m;
+    static ks_bxcan d;
+    assert_int_equal(start(&m, &d), 0);
+    d.epoch = d.isr.epoch = 0xFFFFFFFFu;
+    send_period(&d, 1);
+    m.r.TSR = TME_ALL;
+    ks_bxcan_tx_isr(&d); /* SYNC, RPDO 1, RPDO 2 in the mailboxes; RPDO 3 and the status wait */
+    m.r.TSR = 0;
+    ks_bxcan_new_period(&d);
+    send_period(&d, 2); /* the late plan of period 1 would go here too: after the new period's start */
+    ks_bxcan_tx_isr(&d);
+    assert_int_equal(m.r.TSR, TSR_ABRQ(0) | TSR_ABRQ(1) | TSR_ABRQ(2));
+    assert_int_equal(d.n.tx_stale, 1); /* RPDO 3 of period 1, out of the ring */
+    ks_bxcan_tx_isr(&d); /* again, with no new epoch: nothing more */
+    assert_int_equal(d.n.tx_stale, 1);
+    m.r.TSR = TSR_DONE(0, 1) | TSR_DONE(1, 0) | TSR_DONE(2, 0); /* the SYNC was already on the bus */
+    ks_bxcan_tx_isr(&d);
+    assert_int_equal(d.n.tx_ok, 1);
+    assert_int_equal(d.n.tx_stale, 3);
+    assert_int_equal(d.n.tx_failed, 0);
+    assert_mailbox(&m, 0, FW_STATUS, 1);
+    assert_mailbox(&m, 1, SYNC, 2);
+    assert_mailbox(&m, 2, RPDO(1), 2);
+    assert_int_equal(ks_ring_count(&d.tx), 3); /* period 2's RPDO 2, RPDO 3, status */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -370,6 +504,8 @@ int main(void)
         cmocka_unit_test(test_fifo0_reads),
         cmocka_unit_test(test_bus_off_recovery),
         cmocka_unit_test(test_bus_off_holdoff_across_the_wrap),
+        cmocka_unit_test(test_bus_off_drops_past_periods),
+        cmocka_unit_test(test_new_period_drops_what_the_last_one_left),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

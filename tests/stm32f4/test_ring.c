@@ -1,8 +1,9 @@
 /* The ring between an interrupt and the main loop (firmware/port/stm32f4/ks_ring.c), of CAN frames
  * and of bytes: order, full and empty, all-or-none puts of several items, drops counted, and
- * indices wrapping past 2^32, against a plain counter model. */
+ * indices wrapping past 2^32, against a plain counter model; the consumer's discard. */
 #include <setjmp.h>
 #include <stdarg.h>
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -100,12 +101,64 @@ static void test_bytes_all_or_none(void **state)
     assert_int_equal(ks_ring_take(&r, &c), 0);
 }
 
+static bool odd_id(const void *item, void *ctx)
+{
+    (void)ctx;
+    return ((const ks_can_frame *)item)->id % 2u == 1u;
+}
+
+static bool every(const void *item, void *ctx)
+{
+    (void)item;
+    ++*(int *)ctx;
+    return true;
+}
+
+/* The consumer drops the items a predicate picks and keeps the rest in order, across the storage's
+ * end and the indices' wrap; the slots it frees are the producer's again. */
+static void test_discard_keeps_the_rest_in_order(void **state)
+{
+    (void)state;
+    static ks_ring r;
+    static ks_can_frame slots[8];
+    KS_RING_INIT(&r, slots, 8u);
+    r.head = r.tail = 0xFFFFFFFCu;
+    for (uint32_t k = 0; k < 7; k++) {
+        ks_can_frame g = frame(k);
+        assert_int_equal(ks_ring_put(&r, &g, 1u), 0);
+    }
+    assert_int_equal(ks_ring_discard(&r, odd_id, NULL), 3);
+    assert_int_equal(ks_ring_count(&r), 4);
+    assert_true(ks_ring_room(&r, 4u));
+    for (uint32_t k = 7; k < 11; k++) {
+        ks_can_frame g = frame(k);
+        assert_int_equal(ks_ring_put(&r, &g, 1u), 0);
+    }
+    const uint32_t want[] = {0, 2, 4, 6, 7, 8, 9, 10};
+    for (unsigned i = 0; i < 8; i++) {
+        ks_can_frame f;
+        assert_int_equal(ks_ring_take(&r, &f), 1);
+        assert_int_equal(f.id, frame(want[i]).id);
+        assert_int_equal(f.data[0], frame(want[i]).data[0]);
+    }
+    assert_int_equal(ks_ring_discard(&r, odd_id, NULL), 0); /* empty */
+    int asked = 0;
+    ks_can_frame g = frame(3);
+    assert_int_equal(ks_ring_put(&r, &g, 1u), 0);
+    assert_int_equal(ks_ring_put(&r, &g, 1u), 0);
+    assert_int_equal(ks_ring_discard(&r, every, &asked), 2);
+    assert_int_equal(asked, 2);
+    assert_int_equal(ks_ring_count(&r), 0);
+    assert_true(r.head < 0xFFFFFFFCu); /* the indices did wrap */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fifo_full_empty),
         cmocka_unit_test(test_interleaved_across_wrap),
         cmocka_unit_test(test_bytes_all_or_none),
+        cmocka_unit_test(test_discard_keeps_the_rest_in_order),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

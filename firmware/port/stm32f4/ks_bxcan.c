@@ -10,6 +10,7 @@
 #define MSR_INAK (1u << 0)
 #define TSR_RQCP(m) (1u << (8u * (m)))
 #define TSR_TXOK(m) (2u << (8u * (m)))
+#define TSR_ABRQ(m) (0x80u << (8u * (m)))
 #define TSR_TME(m) (1u << (26u + (m)))
 #define RF0R_FMP0 3u
 #define RF0R_FOVR0 (1u << 4)
@@ -90,7 +91,8 @@ int ks_bxcan_init(ks_bxcan *d, ks_bxcan_regs *r, const ks_bxcan_timing *t, const
 
 int ks_bxcan_send(ks_bxcan *d, const ks_can_frame *f)
 {
-    if (ks_ring_put(&d->tx, f, 1u) != 0) {
+    ks_bxcan_tx_item item = {*f, atomic_load_explicit(&d->epoch, memory_order_relaxed)};
+    if (ks_ring_put(&d->tx, &item, 1u) != 0) {
         d->n.tx_refused++;
         return -1;
     }
@@ -98,30 +100,76 @@ int ks_bxcan_send(ks_bxcan *d, const ks_can_frame *f)
     return 0;
 }
 
+/* release: the interrupt that sees the new epoch sees every frame queued before it */
+static void end_epoch(ks_bxcan *d)
+{
+    uint32_t e = atomic_load_explicit(&d->epoch, memory_order_relaxed);
+    atomic_store_explicit(&d->epoch, e + 1u, memory_order_release);
+    if (d->pend_tx) d->pend_tx(d->ctx);
+}
+
+void ks_bxcan_new_period(ks_bxcan *d) { end_epoch(d); }
+
 int ks_bxcan_recv(ks_bxcan *d, ks_can_frame *f) { return ks_ring_take(&d->rx, f); }
 
 static uint32_t bytes_le(const uint8_t *b) { return b[0] | (uint32_t)b[1] << 8 | (uint32_t)b[2] << 16 | (uint32_t)b[3] << 24; }
 
+/* Epochs count up and wrap: tag is 1 to 2^31 epochs before now. (A frame queued after the interrupt
+ * read the epoch may carry a newer one: it stays.) */
+static bool epoch_before(uint32_t tag, uint32_t now) { return now - tag - 1u < 0x80000000u; }
+
+static bool stale_item(const void *item, void *epoch)
+{
+    const ks_bxcan_tx_item *it = item;
+    return ks_can_period_bound(it->frame.id) && epoch_before(it->epoch, *(const uint32_t *)epoch);
+}
+
+/* Once per epoch: the period-bound frames of earlier epochs out of the ring (counted) and their
+ * mailboxes still pending (tsr's TME clear) to abort; returns those mailboxes' ABRQ bits. */
+static uint32_t drop_stale(ks_bxcan *d, uint32_t tsr)
+{
+    uint32_t epoch = atomic_load_explicit(&d->epoch, memory_order_acquire);
+    if (epoch == d->isr.epoch) return 0;
+    d->isr.epoch = epoch;
+    d->n.tx_stale += ks_ring_discard(&d->tx, stale_item, &epoch);
+    uint32_t abort = 0;
+    for (unsigned m = 0; m < 3u; m++) {
+        uint8_t bit = (uint8_t)(1u << m);
+        if ((tsr & TSR_TME(m)) || !(d->isr.bound & bit) || !epoch_before(d->isr.mailbox_epoch[m], epoch)) continue;
+        abort |= TSR_ABRQ(m);
+        d->isr.aborting |= bit;
+    }
+    return abort;
+}
+
 void ks_bxcan_tx_isr(ks_bxcan *d)
 {
     ks_bxcan_regs *r = d->r;
-    uint32_t tsr = r->TSR, done = 0;
+    uint32_t tsr = r->TSR, write = 0;
     for (unsigned m = 0; m < 3u; m++) {
         if (!(tsr & TSR_RQCP(m))) continue;
-        if (tsr & TSR_TXOK(m)) d->n.tx_ok++;
+        uint8_t bit = (uint8_t)(1u << m);
+        if (tsr & TSR_TXOK(m)) d->n.tx_ok++; /* also when an abort came too late */
+        else if (d->isr.aborting & bit) d->n.tx_stale++;
         else d->n.tx_failed++; /* error or lost arbitration: the hardware gave up (retransmission off only then) */
-        done |= TSR_RQCP(m);
+        d->isr.aborting &= (uint8_t)~bit;
+        write |= TSR_RQCP(m);
     }
-    if (done) r->TSR = done; /* write 1 to clear RQCP (and with it TXOK, ALST, TERR) */
+    write |= drop_stale(d, tsr);
+    if (write) r->TSR = write; /* 1s clear RQCP (and with it TXOK, ALST, TERR) and request the aborts */
     if (atomic_load_explicit(&d->in_bus_off, memory_order_acquire)) return;
     for (unsigned m = 0; m < 3u; m++) {
-        ks_can_frame f;
-        if (!(tsr & TSR_TME(m)) || ks_ring_take(&d->tx, &f) != 1) continue;
-        uint8_t dlc = f.dlc > 8 ? 8 : f.dlc;
+        ks_bxcan_tx_item it;
+        if (!(tsr & TSR_TME(m)) || ks_ring_take(&d->tx, &it) != 1) continue;
+        const ks_can_frame *f = &it.frame;
+        uint8_t dlc = f->dlc > 8 ? 8 : f->dlc;
         r->tx[m].TDTR = dlc;
-        r->tx[m].TDLR = bytes_le(&f.data[0]);
-        r->tx[m].TDHR = bytes_le(&f.data[4]);
-        r->tx[m].TIR = (uint32_t)(f.id & 0x7FFu) << 21 | TIR_TXRQ; /* last: TXRQ starts it */
+        r->tx[m].TDLR = bytes_le(&f->data[0]);
+        r->tx[m].TDHR = bytes_le(&f->data[4]);
+        r->tx[m].TIR = (uint32_t)(f->id & 0x7FFu) << 21 | TIR_TXRQ; /* last: TXRQ starts it */
+        d->isr.mailbox_epoch[m] = it.epoch;
+        if (ks_can_period_bound(f->id)) d->isr.bound |= (uint8_t)(1u << m);
+        else d->isr.bound &= (uint8_t)~(1u << m);
     }
 }
 
@@ -182,6 +230,7 @@ void ks_bxcan_poll(ks_bxcan *d, uint32_t now_us)
         return;
     case KS_BXCAN_BUS_OFF:
         if (!ks_age_reached(&d->since, now_us, KS_BXCAN_BUS_OFF_HOLDOFF_US)) return;
+        end_epoch(d); /* the cut period's frames are aborted while the controller cannot send them */
         r->MCR |= MCR_INRQ;
         ks_age_restart(&d->since, now_us, 0);
         d->bus = KS_BXCAN_INIT_ENTER;

@@ -1,7 +1,8 @@
 /* bxCAN driver for the STM32F405's CAN1 (RM0090 chapter 32): initialisation with bit timing and
  * acceptance filters, three TX mailboxes fed in request order from a frame ring, FIFO 0 into a frame
- * ring, error counters, software bus-off recovery. Pure C on a register block given by pointer, so a
- * RAM model tests it on the host (tests/stm32f4/test_bxcan.c). */
+ * ring, error counters, software bus-off recovery, and the period-bound frames (SYNC, RPDO1) of past
+ * periods dropped when a period starts. Pure C on a register block given by pointer, so a RAM model
+ * tests it on the host (tests/stm32f4/test_bxcan.c). */
 #ifndef KS_BXCAN_H
 #define KS_BXCAN_H
 
@@ -60,6 +61,7 @@ extern const unsigned ks_bxcan_firmware_ids_n;
 typedef struct {
     uint32_t tx_ok, tx_failed;   /* mailboxes that completed with TXOK, or with an error or lost arbitration */
     uint32_t tx_refused;         /* ks_bxcan_send with the TX ring full */
+    uint32_t tx_stale;           /* period-bound frames of an ended epoch: taken out of the ring, or aborted */
     uint32_t rx, rx_dropped;     /* frames taken from FIFO 0; of those, refused by a full RX ring */
     uint32_t rx_ignored;         /* extended or remote frames (the filters pass none, so: a fault) */
     uint32_t rx_overruns;        /* FIFO 0 overruns (frames the hardware lost) */
@@ -76,11 +78,27 @@ typedef enum {
     KS_BXCAN_INIT_LEAVE, /* INRQ cleared: waiting for INAK to clear and BOFF with it (128 x 11 recessive bits) */
 } ks_bxcan_bus;
 
+/* A frame in the TX ring, with the epoch it was queued in. */
+typedef struct {
+    ks_can_frame frame;
+    uint32_t epoch;
+} ks_bxcan_tx_item;
+
 typedef struct {
     ks_bxcan_regs *r;
     ks_ring tx;                  /* main loop -> TX interrupt */
     ks_ring rx;                  /* RX interrupt -> main loop */
-    ks_can_frame tx_slot[KS_BXCAN_RING], rx_slot[KS_BXCAN_RING];
+    ks_bxcan_tx_item tx_slot[KS_BXCAN_RING];
+    ks_can_frame rx_slot[KS_BXCAN_RING];
+    /* main loop -> TX interrupt: ends at each period start and when a bus-off recovery starts;
+     * the period-bound frames of an ended epoch are dropped */
+    _Atomic uint32_t epoch;
+    struct {                     /* the TX interrupt's own */
+        uint32_t epoch;          /* the epoch it last dropped frames for */
+        uint32_t mailbox_epoch[3];
+        uint8_t bound;           /* mailboxes holding a period-bound frame */
+        uint8_t aborting;        /* mailboxes it asked to abort */
+    } isr;
     void (*pend_tx)(void *ctx);  /* makes the TX interrupt run (NVIC set-pending); the only mailbox writer */
     void (*settle)(void *ctx);   /* ks_bxcan_init's waits call it: a model's step, NULL on hardware */
     void *ctx;
@@ -99,10 +117,16 @@ int ks_bxcan_init(ks_bxcan *d, ks_bxcan_regs *r, const ks_bxcan_timing *t, const
 /* Main loop: queues f and pends the TX interrupt; 0, or -1 when the ring is full (counted). */
 int ks_bxcan_send(ks_bxcan *d, const ks_can_frame *f);
 
+/* Main loop, as a period starts, before its frames are sent: ends the epoch, so the TX interrupt
+ * drops the period-bound frames (ks_can_period_bound) of earlier ones still waiting, aborting their
+ * mailboxes and taking them out of the ring, and counts them in tx_stale; other frames stay queued. */
+void ks_bxcan_new_period(ks_bxcan *d);
+
 /* Main loop: 1 and the next received frame, 0 if none. */
 int ks_bxcan_recv(ks_bxcan *d, ks_can_frame *f);
 
-/* TX interrupt: accounts for finished mailboxes, fills the empty ones from the ring. */
+/* TX interrupt: accounts for finished mailboxes, at a new epoch drops the stale period-bound frames,
+ * fills the empty mailboxes from the ring. */
 void ks_bxcan_tx_isr(ks_bxcan *d);
 
 /* FIFO 0 interrupt: moves every pending frame into the ring, counts overruns. */
@@ -110,7 +134,8 @@ void ks_bxcan_rx0_isr(ks_bxcan *d);
 
 /* Main loop: reads the error counters; in bus-off, recovers KS_BXCAN_BUS_OFF_HOLDOFF_US later by
  * entering and leaving initialisation (RM0090 32.7.6 with ABOM = 0), one step per call (it never waits
- * for the controller), and once BOFF has cleared restarts transmission. A recovery not through within
+ * for the controller), and once BOFF has cleared restarts transmission. The period the bus-off cut
+ * ends with the recovery's start: its SYNC and RPDOs would come late. A recovery not through within
  * KS_BXCAN_RECOVERY_TIMEOUT_US is counted and tried again after another hold-off. */
 void ks_bxcan_poll(ks_bxcan *d, uint32_t now_us);
 

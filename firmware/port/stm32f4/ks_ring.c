@@ -53,3 +53,18 @@ int ks_ring_take(ks_ring *r, void *item)
     atomic_store_explicit(&r->tail, t + 1u, memory_order_release); /* after the copy: the slot is free */
     return 1;
 }
+
+uint32_t ks_ring_discard(ks_ring *r, bool (*stale)(const void *item, void *ctx), void *ctx)
+{
+    uint32_t t = atomic_load_explicit(&r->tail, memory_order_relaxed);
+    uint32_t h = atomic_load_explicit(&r->head, memory_order_acquire);
+    uint32_t kept = h; /* the kept items end up in [kept, h) */
+    for (uint32_t i = h; i != t;) {
+        i--;
+        if (stale(slot(r, i), ctx)) continue;
+        kept--;
+        if (kept != i) memcpy(slot(r, kept), slot(r, i), r->item_size);
+    }
+    atomic_store_explicit(&r->tail, kept, memory_order_release); /* after the moves: the dropped slots are free */
+    return kept - t;
+}

@@ -8,6 +8,7 @@
 #define KS_RING_H
 
 #include <stdatomic.h>
+#include <stdbool.h>
 #include <stdint.h>
 
 typedef struct {
@@ -42,5 +43,10 @@ int ks_ring_put(ks_ring *r, const void *items, uint32_t n);
 
 /* Consumer: 1 and the next item copied to *item, 0 when empty. */
 int ks_ring_take(ks_ring *r, void *item);
+
+/* Consumer: drops every waiting item for which stale(item, ctx) holds, keeping the others in order;
+ * returns how many it dropped. The kept items move up towards the newest, within the slots that only
+ * the consumer touches until its tail passes them. */
+uint32_t ks_ring_discard(ks_ring *r, bool (*stale)(const void *item, void *ctx), void *ctx);
 
 #endif

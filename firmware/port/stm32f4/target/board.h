@@ -34,6 +34,7 @@ int ks_board_bus_start(const ks_clocks *clk, const char **why);
 int ks_board_bus_open(void);
 
 int ks_board_bus_send(void *ctx, const ks_can_frame *f); /* for ks_can_tx */
+void ks_board_bus_new_period(void);                      /* before a period's frames: drop the past periods' */
 int ks_board_bus_recv(ks_can_frame *f);                  /* 1 and a frame, 0 if none */
 int ks_board_bus_idle(void);                             /* nothing received waits (call with interrupts off) */
 void ks_board_bus_poll(uint32_t now_us);                 /* error counters, bus-off recovery */

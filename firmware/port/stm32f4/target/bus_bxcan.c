@@ -70,6 +70,8 @@ int ks_board_bus_send(void *ctx, const ks_can_frame *f)
     return ks_bxcan_send(&can, f);
 }
 
+void ks_board_bus_new_period(void) { ks_bxcan_new_period(&can); }
+
 int ks_board_bus_recv(ks_can_frame *f) { return ks_bxcan_recv(&can, f); }
 
 int ks_board_bus_idle(void) { return ks_ring_count(&can.rx) == 0; }
@@ -79,7 +81,9 @@ void ks_board_bus_poll(uint32_t now_us) { ks_bxcan_poll(&can, now_us); }
 void ks_board_bus_status(char *buf, unsigned n)
 {
     const ks_bxcan_counters *c = &can.n;
-    snprintf(buf, n, "can tx %lu failed %lu refused %lu rx %lu dropped %lu overruns %lu | tec %u rec %u | bus-off %lu",
-             (unsigned long)c->tx_ok, (unsigned long)c->tx_failed, (unsigned long)c->tx_refused, (unsigned long)c->rx,
-             (unsigned long)c->rx_dropped, (unsigned long)c->rx_overruns, c->tec, c->rec, (unsigned long)c->bus_off);
+    snprintf(buf, n,
+             "can tx %lu failed %lu refused %lu stale %lu rx %lu dropped %lu overruns %lu | tec %u rec %u | bus-off %lu",
+             (unsigned long)c->tx_ok, (unsigned long)c->tx_failed, (unsigned long)c->tx_refused,
+             (unsigned long)c->tx_stale, (unsigned long)c->rx, (unsigned long)c->rx_dropped,
+             (unsigned long)c->rx_overruns, c->tec, c->rec, (unsigned long)c->bus_off);
 }

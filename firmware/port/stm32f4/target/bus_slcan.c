@@ -42,6 +42,10 @@ int ks_board_bus_send(void *ctx, const ks_can_frame *f)
     return ks_slcan_serial_send(&slcan, f);
 }
 
+/* Nothing to drop: a serial line has no bus-off, and a frame it cannot take now is refused, never
+ * sent later. */
+void ks_board_bus_new_period(void) {}
+
 int ks_board_bus_recv(ks_can_frame *f) { return ks_slcan_serial_recv(&slcan, f); }
 
 int ks_board_bus_idle(void) { return ks_ring_count(&line->rx) == 0; }

@@ -1,8 +1,9 @@
 /* kinsync-stm32f405: the firmware/app control loop on the MCU. Clock tree, console banner (reset
  * cause, clock, bus, robot, rate), the period from SysTick (1 ms sub-ticks wake the loop for its
  * deadlines), the microsecond clock from TIM2, the bus from board.h, then the same calls as the
- * posix port: frames to ks_app_on_frame, ks_app_period at each period start, ks_app_poll; a
- * status line each second; the watchdogs kicked every pass. */
+ * posix port: frames to ks_app_on_frame, ks_app_period at each period start (the past periods'
+ * SYNC and RPDOs dropped from the bus's queue first), ks_app_poll; a status line each second; the
+ * watchdogs kicked every pass. */
 #include <stdio.h>
 
 #include "board.h"
@@ -135,6 +136,7 @@ int main(void)
         while (ks_board_bus_recv(&f)) ks_app_on_frame(&app, &f, now_us());
         uint32_t p = periods;
         if (p != seen) {
+            ks_board_bus_new_period(); /* first: the app's frames from here on are the new period's */
             ks_app_period(&app, now_us(), p - seen - 1u); /* more than one: the loop slept through some */
             seen = p;
         }
