@@ -189,6 +189,7 @@ int main(int argc, char **argv)
         if (now >= next) {
             uint32_t missed = (uint32_t)((now - next) / period); /* whole periods the loop slept through */
             next += (uint64_t)(missed + 1) * period;
+            ks_socketcan_new_period(&bus); /* first: the app's frames from here on are the new period's */
             ks_app_period(&app, (uint32_t)now, missed);
         }
         ks_app_poll(&app, (uint32_t)now);
@@ -196,11 +197,13 @@ int main(int argc, char **argv)
         if (now >= next_status) {
             char line[200];
             ks_app_status_line(&app, line, sizeof line);
-            fprintf(stderr, "kinsync-fw: %s | tx refused %lu\n", line, (unsigned long)bus.tx_refused);
+            fprintf(stderr, "kinsync-fw: %s | tx refused %lu stale %lu\n", line, (unsigned long)bus.tx_refused,
+                    (unsigned long)bus.tx_stale);
             next_status += 1000000u;
         }
     }
     fprintf(stderr, "kinsync-fw: stopping: drives to a safe state\n");
+    ks_socketcan_new_period(&bus); /* the shutdown's RPDOs and SYNC are a period of their own */
     ks_app_shutdown(&app, (uint32_t)mono_us());
     ks_socketcan_flush(&bus);
     ks_socketcan_close(&bus);

@@ -113,6 +113,16 @@ unsigned ks_socketcan_flush(ks_socketcan *s)
     return s->tx_n;
 }
 
+void ks_socketcan_new_period(ks_socketcan *s)
+{
+    unsigned kept = 0;
+    for (unsigned i = 0; i < s->tx_n; i++) {
+        if (ks_can_period_bound(s->tx[i].can_id & CAN_SFF_MASK)) s->tx_stale++;
+        else s->tx[kept++] = s->tx[i];
+    }
+    s->tx_n = kept;
+}
+
 int ks_socketcan_recv(ks_socketcan *s, ks_can_frame *f)
 {
     for (;;) {

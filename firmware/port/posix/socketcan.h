@@ -20,6 +20,7 @@ typedef struct {
     unsigned rx_n, rx_next;   /* frames read by the last recvmmsg, the next one to hand out */
     unsigned tx_n;            /* frames queued for the next flush */
     uint32_t tx_refused;      /* frames ks_socketcan_queue refused: the queue was full */
+    uint32_t tx_stale;        /* period-bound frames still queued when their period ended, dropped */
     struct can_frame rx[KS_SOCKETCAN_BATCH], tx[KS_SOCKETCAN_BATCH];
     struct mmsghdr rx_msg[KS_SOCKETCAN_BATCH];
     struct iovec rx_iov[KS_SOCKETCAN_BATCH];
@@ -42,6 +43,11 @@ int ks_socketcan_queue(ks_socketcan *s, const ks_can_frame *f);
 /* Sends the queued frames in order, as many as the interface takes; what it refuses stays queued,
  * first, for the next flush. Returns the number still queued. */
 unsigned ks_socketcan_flush(ks_socketcan *s);
+
+/* As a period starts, before its frames are queued: drops the period-bound frames (SYNC, RPDO1:
+ * ks_can_period_bound) still queued, which the interface refused during the period that ended, and
+ * counts them in tx_stale; the other frames stay queued, in order. */
+void ks_socketcan_new_period(ks_socketcan *s);
 
 /* Hands out the next pending standard data frame: 1, 0 when none is pending, -1 on a read error
  * (errno set). Extended, RTR, error and malformed frames are read and skipped. */
