@@ -131,7 +131,7 @@ static uint32_t drop_stale(ks_bxcan *d, uint32_t tsr)
     uint32_t epoch = atomic_load_explicit(&d->epoch, memory_order_acquire);
     if (epoch == d->isr.epoch) return 0;
     d->isr.epoch = epoch;
-    d->n.tx_stale += ks_ring_discard(&d->tx, stale_item, &epoch);
+    ks_shared_count_add(&d->n.tx_stale, ks_ring_discard(&d->tx, stale_item, &epoch));
     uint32_t abort = 0;
     for (unsigned m = 0; m < 3u; m++) {
         uint8_t bit = (uint8_t)(1u << m);
@@ -149,9 +149,9 @@ void ks_bxcan_tx_isr(ks_bxcan *d)
     for (unsigned m = 0; m < 3u; m++) {
         if (!(tsr & TSR_RQCP(m))) continue;
         uint8_t bit = (uint8_t)(1u << m);
-        if (tsr & TSR_TXOK(m)) d->n.tx_ok++; /* also when an abort came too late */
-        else if (d->isr.aborting & bit) d->n.tx_stale++;
-        else d->n.tx_failed++; /* error or lost arbitration: the hardware gave up (retransmission off only then) */
+        if (tsr & TSR_TXOK(m)) ks_shared_count_add(&d->n.tx_ok, 1u); /* also when an abort came too late */
+        else if (d->isr.aborting & bit) ks_shared_count_add(&d->n.tx_stale, 1u);
+        else ks_shared_count_add(&d->n.tx_failed, 1u); /* error or lost arbitration, and retransmission off */
         d->isr.aborting &= (uint8_t)~bit;
         write |= TSR_RQCP(m);
     }
@@ -192,12 +192,12 @@ void ks_bxcan_rx0_isr(ks_bxcan *d)
         le_bytes(r->rx[0].RDLR, &f.data[0]);
         le_bytes(r->rx[0].RDHR, &f.data[4]);
         r->RF0R = RF0R_RFOM0; /* release the FIFO slot */
-        d->n.rx++;
-        if (rir & (RIR_IDE | RIR_RTR)) d->n.rx_ignored++;
-        else if (ks_ring_put(&d->rx, &f, 1u) != 0) d->n.rx_dropped++;
+        ks_shared_count_add(&d->n.rx, 1u);
+        if (rir & (RIR_IDE | RIR_RTR)) ks_shared_count_add(&d->n.rx_ignored, 1u);
+        else if (ks_ring_put(&d->rx, &f, 1u) != 0) ks_shared_count_add(&d->n.rx_dropped, 1u);
     }
     if (overrun) {
-        d->n.rx_overruns++;
+        ks_shared_count_add(&d->n.rx_overruns, 1u);
         r->RF0R = RF0R_FOVR0; /* write 1 to clear */
     }
 }

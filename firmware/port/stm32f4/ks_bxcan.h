@@ -13,6 +13,7 @@
 #include "ks_bxcan_timing.h"
 #include "ks_can.h"
 #include "ks_ring.h"
+#include "ks_shared_count.h"
 #include "ks_time.h"
 
 #ifdef __cplusplus
@@ -59,12 +60,14 @@ extern const unsigned ks_bxcan_firmware_ids_n;
 #define KS_BXCAN_RING 64u /* frames each way between the interrupts and the loop, a power of two */
 
 typedef struct {
-    uint32_t tx_ok, tx_failed;   /* mailboxes that completed with TXOK, or with an error or lost arbitration */
+    /* counted by the interrupts, read by the loop */
+    ks_shared_count tx_ok, tx_failed; /* mailboxes that completed with TXOK, or with an error or lost arbitration */
+    ks_shared_count tx_stale;    /* period-bound frames of an ended epoch: taken out of the ring, or aborted */
+    ks_shared_count rx, rx_dropped; /* frames taken from FIFO 0; of those, refused by a full RX ring */
+    ks_shared_count rx_ignored;  /* extended or remote frames (the filters pass none, so: a fault) */
+    ks_shared_count rx_overruns; /* FIFO 0 overruns (frames the hardware lost) */
+    /* the loop's own */
     uint32_t tx_refused;         /* ks_bxcan_send with the TX ring full */
-    uint32_t tx_stale;           /* period-bound frames of an ended epoch: taken out of the ring, or aborted */
-    uint32_t rx, rx_dropped;     /* frames taken from FIFO 0; of those, refused by a full RX ring */
-    uint32_t rx_ignored;         /* extended or remote frames (the filters pass none, so: a fault) */
-    uint32_t rx_overruns;        /* FIFO 0 overruns (frames the hardware lost) */
     uint32_t bus_off, recoveries, recovery_failed;
     uint8_t tec, rec, lec;       /* last read of CAN_ESR: error counters and last error code */
     bool error_passive;

@@ -13,7 +13,8 @@ void ks_serial_init(ks_serial *s, ks_usart_regs *u, uint32_t pclk_hz, uint32_t b
     s->ctx = ctx;
     KS_RING_INIT(&s->rx, s->rx_buf, KS_SERIAL_RING);
     KS_RING_INIT(&s->tx, s->tx_buf, KS_SERIAL_RING);
-    s->rx_overruns = s->rx_dropped = 0;
+    atomic_init(&s->rx_overruns, 0u);
+    atomic_init(&s->rx_dropped, 0u);
     ks_usart_init(u, pclk_hz, baud);
     u->CR1 |= CR1_RXNEIE;
 }
@@ -38,8 +39,8 @@ int ks_serial_isr(ks_serial *s)
     int moved = 0;
     if (sr & (SR_RXNE | SR_ORE)) { /* reading DR clears both */
         uint8_t c = (uint8_t)u->DR;
-        if (sr & SR_ORE) s->rx_overruns++;
-        if (ks_ring_put(&s->rx, &c, 1u) != 0) s->rx_dropped++;
+        if (sr & SR_ORE) ks_shared_count_add(&s->rx_overruns, 1u);
+        if (ks_ring_put(&s->rx, &c, 1u) != 0) ks_shared_count_add(&s->rx_dropped, 1u);
         moved = 1;
     }
     if ((u->CR1 & CR1_TXEIE) && (sr & SR_TXE)) {

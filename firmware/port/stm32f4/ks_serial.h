@@ -8,6 +8,7 @@
 #include <stdint.h>
 
 #include "ks_ring.h"
+#include "ks_shared_count.h"
 #include "ks_usart.h"
 
 #ifdef __cplusplus
@@ -21,8 +22,8 @@ typedef struct {
     ks_ring rx;            /* interrupt -> main loop */
     ks_ring tx;            /* main loop -> interrupt */
     uint8_t rx_buf[KS_SERIAL_RING], tx_buf[KS_SERIAL_RING];
-    uint32_t rx_overruns;  /* bytes the USART lost (ORE) */
-    uint32_t rx_dropped;   /* bytes refused by a full RX ring */
+    ks_shared_count rx_overruns; /* counted by the interrupt: bytes the USART lost (ORE) */
+    ks_shared_count rx_dropped;  /* counted by the interrupt: bytes refused by a full RX ring */
     void (*pend)(void *ctx); /* makes the USART interrupt run (NVIC set-pending); NULL in a test */
     void *ctx;
 } ks_serial;

@@ -80,10 +80,11 @@ void ks_board_bus_poll(uint32_t now_us) { ks_bxcan_poll(&can, now_us); }
 
 void ks_board_bus_status(char *buf, unsigned n)
 {
-    const ks_bxcan_counters *c = &can.n;
-    snprintf(buf, n,
-             "can tx %lu failed %lu refused %lu stale %lu rx %lu dropped %lu overruns %lu | tec %u rec %u | bus-off %lu",
-             (unsigned long)c->tx_ok, (unsigned long)c->tx_failed, (unsigned long)c->tx_refused,
-             (unsigned long)c->tx_stale, (unsigned long)c->rx, (unsigned long)c->rx_dropped,
-             (unsigned long)c->rx_overruns, c->tec, c->rec, (unsigned long)c->bus_off);
+    ks_bxcan_counters *c = &can.n;
+    snprintf(buf, n, "can tx %lu failed %lu refused %lu stale %lu rx %lu dropped %lu overruns %lu | tec %u rec %u"
+             " | bus-off %lu",
+             (unsigned long)ks_shared_count_get(&c->tx_ok), (unsigned long)ks_shared_count_get(&c->tx_failed),
+             (unsigned long)c->tx_refused, (unsigned long)ks_shared_count_get(&c->tx_stale),
+             (unsigned long)ks_shared_count_get(&c->rx), (unsigned long)ks_shared_count_get(&c->rx_dropped),
+             (unsigned long)ks_shared_count_get(&c->rx_overruns), c->tec, c->rec, (unsigned long)c->bus_off);
 }

@@ -56,5 +56,6 @@ void ks_board_bus_status(char *buf, unsigned n)
 {
     snprintf(buf, n, "slcan tx %lu refused %lu rx %lu malformed %lu | line overruns %lu dropped %lu",
              (unsigned long)slcan.tx_frames, (unsigned long)slcan.tx_refused, (unsigned long)slcan.parse.frames,
-             (unsigned long)slcan.parse.malformed, (unsigned long)line->rx_overruns, (unsigned long)line->rx_dropped);
+             (unsigned long)slcan.parse.malformed, (unsigned long)ks_shared_count_get(&line->rx_overruns),
+             (unsigned long)ks_shared_count_get(&line->rx_dropped));
 }

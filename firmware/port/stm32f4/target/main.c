@@ -9,6 +9,7 @@
 #include "board.h"
 #include "ks_app.h"
 #include "ks_robots.h"
+#include "ks_shared_count.h"
 #include "ks_systick.h"
 #include "ks_usclock.h"
 #include "fault.h"
@@ -41,7 +42,7 @@
 #define SUBTICK_US 1000u
 
 static ks_systick tick;
-static volatile uint32_t periods; /* written by the interrupt only */
+static ks_shared_count periods; /* counted by the SysTick interrupt */
 static ks_app app;
 
 /* SysTick: the stacked frame goes along, for the loop watchdog's record of where the loop was */
@@ -51,7 +52,7 @@ __attribute__((naked)) void ks_systick_handler(void) { __asm volatile("mrs r0, m
 void ks_systick_tick(const uint32_t *frame)
 {
     ks_watchdog_tick(frame);
-    if (ks_systick_isr(&tick)) periods = periods + 1u;
+    if (ks_systick_isr(&tick)) ks_shared_count_add(&periods, 1u);
 }
 
 static volatile int stall_requested; /* KS_LINK_CMD_WATCHDOG_TEST */
@@ -75,10 +76,11 @@ static void say(const char *text)
 /* Stops here, telling why each second: nothing can run without a period or a bus. */
 static void halt(const char *why)
 {
-    for (uint32_t told = periods - 1000u;;) {
+    for (uint32_t told = ks_shared_count_get(&periods) - 1000u;;) {
         ks_watchdog_kick(); /* stopped on purpose: no reset loop */
-        if (periods - told >= KS_RATE_HZ) {
-            told = periods;
+        uint32_t p = ks_shared_count_get(&periods);
+        if (p - told >= KS_RATE_HZ) {
+            told = p;
             say(why);
         }
         __asm volatile("wfi");
@@ -88,7 +90,8 @@ static void halt(const char *why)
 static void sleep_until_interrupt_if_idle(uint32_t seen)
 {
     __asm volatile("cpsid i" ::: "memory");
-    if (periods == seen && ks_board_bus_idle()) __asm volatile("wfi"); /* a pending interrupt still wakes it */
+    if (ks_shared_count_get(&periods) == seen && ks_board_bus_idle())
+        __asm volatile("wfi"); /* a pending interrupt still wakes it */
     __asm volatile("cpsie i" ::: "memory");
 }
 
@@ -117,7 +120,7 @@ int main(void)
     if (!ks_board_bus_open()) say("waiting for the host to open the channel");
     while (!ks_board_bus_open()) {
         ks_watchdog_kick();
-        sleep_until_interrupt_if_idle(periods);
+        sleep_until_interrupt_if_idle(ks_shared_count_get(&periods));
     }
 
     ks_app_config cfg;
@@ -130,11 +133,11 @@ int main(void)
     const ks_can_tx tx = {ks_board_bus_send, 0};
     ks_app_init(&app, &cfg, &tx, now_us());
     say("bus open: configuring the drives");
-    uint32_t seen = periods, status_at = now_us() + 1000000u;
+    uint32_t seen = ks_shared_count_get(&periods), status_at = now_us() + 1000000u;
     for (;;) {
         ks_can_frame f;
         while (ks_board_bus_recv(&f)) ks_app_on_frame(&app, &f, now_us());
-        uint32_t p = periods;
+        uint32_t p = ks_shared_count_get(&periods);
         if (p != seen) {
             ks_board_bus_new_period(); /* first: the app's frames from here on are the new period's */
             ks_app_period(&app, now_us(), p - seen - 1u); /* more than one: the loop slept through some */

@@ -1,5 +1,7 @@
 #include "watchdog.h"
 
+#include <stdatomic.h>
+
 #include "fault.h"
 
 #define IWDG_KR (*(volatile uint32_t *)0x40003000u)
@@ -12,7 +14,9 @@
 #define IWDG_RELOAD 249u   /* 250 ms */
 
 static uint32_t subtick_us;
-static volatile uint32_t since_kick_us; /* the interrupt adds, the loop clears */
+/* the SysTick interrupt adds, the loop clears: relaxed, as no data rides on it; the interrupt's
+ * read-add-store cannot be split by the loop, which it preempts */
+static _Atomic uint32_t since_kick_us;
 
 void ks_watchdog_start(uint32_t us)
 {
@@ -26,14 +30,14 @@ void ks_watchdog_start(uint32_t us)
 
 void ks_watchdog_kick(void)
 {
-    since_kick_us = 0;
+    atomic_store_explicit(&since_kick_us, 0u, memory_order_relaxed);
     IWDG_KR = KR_KICK;
 }
 
 void ks_watchdog_tick(const uint32_t *frame)
 {
     if (subtick_us == 0) return; /* not started */
-    uint32_t t = since_kick_us + subtick_us;
-    since_kick_us = t;
+    uint32_t t = atomic_load_explicit(&since_kick_us, memory_order_relaxed) + subtick_us;
+    atomic_store_explicit(&since_kick_us, t, memory_order_relaxed);
     if (t >= KS_LOOP_WATCHDOG_MS * 1000u) ks_fault_reset(KS_FAULT_LOOP_STALL, frame, 15u, t / 1000u);
 }
