@@ -23,6 +23,8 @@ static void on_signal(int sig)
     stop_requested = 1;
 }
 
+/* 64 bits of CLOCK_MONOTONIC never wrap, so the loop's own schedule compares and subtracts them as
+ * they are; the app gets the low 32 bits, its wrapping clock (ks_time.h). */
 static uint64_t mono_us(void)
 {
     struct timespec ts;

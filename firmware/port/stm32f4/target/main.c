@@ -11,6 +11,7 @@
 #include "ks_robots.h"
 #include "ks_shared_count.h"
 #include "ks_systick.h"
+#include "ks_time.h"
 #include "ks_usclock.h"
 #include "fault.h"
 #include "stack.h"
@@ -40,6 +41,7 @@
 #define TIM2 ((ks_tim_regs *)0x40000000u)
 #define PERIOD_US (1000000u / KS_RATE_HZ)
 #define SUBTICK_US 1000u
+#define STATUS_EVERY_US 1000000u
 
 static ks_systick tick;
 static ks_shared_count periods; /* counted by the SysTick interrupt */
@@ -133,7 +135,9 @@ int main(void)
     const ks_can_tx tx = {ks_board_bus_send, 0};
     ks_app_init(&app, &cfg, &tx, now_us());
     say("bus open: configuring the drives");
-    uint32_t seen = ks_shared_count_get(&periods), status_at = now_us() + 1000000u;
+    uint32_t seen = ks_shared_count_get(&periods);
+    ks_age since_status; /* a status line each second */
+    ks_age_restart(&since_status, now_us(), 0);
     for (;;) {
         ks_can_frame f;
         while (ks_board_bus_recv(&f)) ks_app_on_frame(&app, &f, now_us());
@@ -146,8 +150,8 @@ int main(void)
         uint32_t now = now_us();
         ks_app_poll(&app, now);
         ks_board_bus_poll(now);
-        if ((int32_t)(now - status_at) >= 0) {
-            status_at += 1000000u;
+        if (ks_age_reached(&since_status, now, STATUS_EVERY_US)) {
+            ks_age_restart(&since_status, now, 0);
             ks_app_status_line(&app, text, sizeof text);
             say(text);
             ks_board_bus_status(text, sizeof text);
