@@ -81,6 +81,29 @@ expect_error "$tmp/too_many_ees.urdf" "link 'e$((max_ees + 1))'" "exceeds KS_MAX
 head -n $((max_joints + 1)) "$tmp/too_many_joints.urdf" >"$tmp/max.urdf"; echo '</robot>' >>"$tmp/max.urdf"
 if "$URDFGEN" "$tmp/max.urdf" "$tmp/max.c" >/dev/null; then ok; else bad "$max_joints joints rejected"; fi
 
+# --- hostile input ---------------------------------------------------------------------------
+one_joint='<link name="b"/><joint name="j" type="revolute"><parent link="a"/><child link="b"/>'$lim'</joint>'
+# nest N OPEN CLOSE: a one-joint robot whose link holds N nested elements (OPEN N times, then CLOSE N times).
+nest() {
+  printf '<robot name="r"><link name="a">'
+  printf "$2%.0s" $(seq "$1"); printf "$3%.0s" $(seq "$1")
+  printf '</link>%s</robot>\n' "$one_joint"
+}
+max_depth=$(sed -n 's/^constexpr size_t kMaxXmlDepth = \([0-9]*\);.*/\1/p' tools/urdfgen/urdfgen.h)
+# 12,000 levels overflowed the stack (tinyxml and check_numbers recurse per level): refused first
+nest 12000 '<visual>' '</visual>' >"$tmp/deep.urdf"
+expect_error "$tmp/deep.urdf" "XML line 1" "element <visual> is nested $((max_depth + 1)) deep" "more than the $max_depth"
+# a '/>' inside a quoted attribute value does not close the element
+nest 12000 '<v x="/>">' '</v>' >"$tmp/deep_quoted.urdf"
+expect_error "$tmp/deep_quoted.urdf" "element <v> is nested $((max_depth + 1)) deep"
+# exactly the maximum (robot and link are two levels) is read; elements in a comment are not counted
+nest $((max_depth - 2)) '<v>' '</v>' >"$tmp/depth_max.urdf"
+if "$URDFGEN" "$tmp/depth_max.urdf" "$tmp/depth_max.c" >/dev/null 2>"$tmp/stderr"; then ok; else bad "depth $max_depth refused: $(cat "$tmp/stderr")"; fi
+nest $((max_depth - 1)) '<v>' '</v>' >"$tmp/depth_over.urdf"
+expect_error "$tmp/depth_over.urdf" "nested $((max_depth + 1)) deep"
+{ printf '<robot name="r"><link name="a"><!--'; printf '<v>%.0s' $(seq 1000); printf -- '--></link>%s</robot>\n' "$one_joint"; } >"$tmp/depth_comment.urdf"
+if "$URDFGEN" "$tmp/depth_comment.urdf" "$tmp/depth_comment.c" >/dev/null 2>"$tmp/stderr"; then ok; else bad "elements in a comment counted: $(cat "$tmp/stderr")"; fi
+
 # --- good input ------------------------------------------------------------------------------
 # expect_good URDF 'STDOUT' [OPTIONS...]: exit 0, the summary line, and C that compiles cleanly.
 expect_good() {

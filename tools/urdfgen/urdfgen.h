@@ -53,6 +53,13 @@ struct GenModel {
     int task_dim = 6;
 };
 
+// Elements nested deeper than this are refused (check_depth); a URDF needs about 5 levels.
+constexpr size_t kMaxXmlDepth = 64;
+
+// Throws InputError, naming the XML line, when elements nest deeper than kMaxXmlDepth. Runs
+// before any parser: tinyxml's recursion would overflow the stack.
+void check_depth(const std::string &xml);
+
 // True when s is a valid C identifier.
 bool is_c_identifier(const std::string &s);
 

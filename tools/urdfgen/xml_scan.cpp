@@ -34,7 +34,8 @@ const std::set<std::string> kNumericAttributes = {
     "multiplier", "offset", "soft_lower_limit", "soft_upper_limit", "k_position", "k_velocity",
     "rising", "falling"};
 
-// Every number in the numeric attributes of e and its descendants must be finite.
+// Every number in the numeric attributes of e and its descendants must be finite. Recursive:
+// read_raw() has refused nesting deeper than kMaxXmlDepth.
 void check_numbers(const TiXmlElement *e, const std::string &owner)
 {
     for (const TiXmlAttribute *a = e->FirstAttribute(); a; a = a->Next()) {
@@ -95,6 +96,7 @@ void check_joint_type(const RawJoint &j, const std::string &owner)
 
 RawRobot read_raw(const std::string &xml)
 {
+    check_depth(xml);
     TiXmlDocument doc;
     doc.Parse(xml.c_str());
     if (doc.Error()) {
