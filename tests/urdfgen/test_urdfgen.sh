@@ -104,6 +104,39 @@ expect_error "$tmp/depth_over.urdf" "nested $((max_depth + 1)) deep"
 { printf '<robot name="r"><link name="a"><!--'; printf '<v>%.0s' $(seq 1000); printf -- '--></link>%s</robot>\n' "$one_joint"; } >"$tmp/depth_comment.urdf"
 if "$URDFGEN" "$tmp/depth_comment.urdf" "$tmp/depth_comment.c" >/dev/null 2>"$tmp/stderr"; then ok; else bad "elements in a comment counted: $(cat "$tmp/stderr")"; fi
 
+# Time is linear in a numeric attribute's length (it was quadratic: a 1.28 MB URDF took 68 s). Measured as
+# the ratio of a 32 times longer attribute to a short one (the best of 3 runs each; the machines are
+# shared): linear gives about 32, quadratic about 1000. An unknown element's xyz is checked by urdfgen
+# only (exit 0); an origin's is read by urdfdom too, which refuses it (exit 1, its message cut short).
+# long_attribute KIND N: a one-joint robot whose KIND (extra, origin) has an xyz of N numbers.
+long_attribute() {
+  local numbers; numbers=$(printf '0 %.0s' $(seq "$2"))
+  if [ "$1" = extra ]; then
+    printf '<robot name="r"><link name="a"><extra xyz="%s"/></link>%s</robot>\n' "$numbers" "$one_joint"
+  else
+    printf '<robot name="r"><link name="a"/>%s</robot>\n' "${one_joint/<\/joint>/<origin xyz=\"$numbers\"/></joint>}"
+  fi
+}
+# best_ms URDF: the shortest of 3 urdfgen runs on URDF, in ms (60 s at most each)
+best_ms() {
+  local best= t0 t1 ms
+  for _ in 1 2 3; do
+    t0=$(date +%s%N); timeout 60 "$URDFGEN" "$1" "$tmp/timed.c" >/dev/null 2>"$tmp/timed.err"; t1=$(date +%s%N)
+    ms=$(((t1 - t0) / 1000000)); [ -z "$best" ] || [ "$ms" -lt "$best" ] && best=$ms
+  done
+  echo "$((best > 0 ? best : 1))"
+}
+for kind in extra origin; do
+  long_attribute $kind 10000 >"$tmp/short_$kind.urdf"; long_attribute $kind 320000 >"$tmp/long_$kind.urdf"
+  short_ms=$(best_ms "$tmp/short_$kind.urdf"); long_ms=$(best_ms "$tmp/long_$kind.urdf")
+  if [ "$long_ms" -lt $((128 * short_ms)) ]; then ok
+  else bad "$kind xyz of $(wc -c <"$tmp/long_$kind.urdf") bytes: $long_ms ms, 32 times shorter: $short_ms ms (ratio >= 128)"; fi
+done
+expect_error "$tmp/long_origin.urdf" "joint 'j'" "urdfdom: Parser found 320000 elements but 3 expected" "... ("
+[ "$(wc -c <"$tmp/stderr")" -lt 1000 ] && ok || bad "the message on a long vector is $(wc -c <"$tmp/stderr") bytes"
+sed 's/zero/zero'"$(printf 'z%.0s' $(seq 100))"'/' $B/bad_not_a_number.urdf >"$tmp/long_word.urdf"
+expect_error "$tmp/long_word.urdf" '<origin xyz="0.5 zerozzz' '... (110 characters)">' "' is not a number"
+
 # --- good input ------------------------------------------------------------------------------
 # expect_good URDF 'STDOUT' [OPTIONS...]: exit 0, the summary line, and C that compiles cleanly.
 expect_good() {

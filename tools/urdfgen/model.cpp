@@ -41,11 +41,12 @@ private:
     console_bridge::LogLevel level_;
 };
 
-// urdfdom's messages joined into one line, attributed to the joint or link they name.
+// urdfdom's messages joined into one line, attributed to the joint or link they name. Each is cut
+// short: urdfdom quotes a whole vector, however long.
 [[noreturn]] void fail_urdfdom(const std::vector<std::string> &errors)
 {
     std::string text;
-    for (const std::string &e : errors) text += (text.empty() ? "" : "; ") + e;
+    for (const std::string &e : errors) text += (text.empty() ? "" : "; ") + excerpt(e, 200);
     if (text.empty()) text = "rejected the file without a message";
     std::string element = "robot";  // urdfdom names elements as "joint [NAME]" or "link [NAME]"
     for (const char *kind : {"joint", "link"}) {

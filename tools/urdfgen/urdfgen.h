@@ -60,6 +60,9 @@ constexpr size_t kMaxXmlDepth = 64;
 // before any parser: tinyxml's recursion would overflow the stack.
 void check_depth(const std::string &xml);
 
+// s, or its first `keep` characters and its length when it is longer: what a message quotes of a value.
+std::string excerpt(const std::string &s, size_t keep = 40);
+
 // True when s is a valid C identifier.
 bool is_c_identifier(const std::string &s);
 

@@ -23,6 +23,11 @@ bool is_c_identifier(const std::string &s)
     return true;
 }
 
+std::string excerpt(const std::string &s, size_t keep)
+{
+    return s.size() <= keep ? s : s.substr(0, keep) + "... (" + std::to_string(s.size()) + " characters)";
+}
+
 namespace {
 
 std::string quoted(const char *kind, const std::string &name) { return std::string(kind) + " '" + name + "'"; }
@@ -34,24 +39,24 @@ const std::set<std::string> kNumericAttributes = {
     "multiplier", "offset", "soft_lower_limit", "soft_upper_limit", "k_position", "k_velocity",
     "rising", "falling"};
 
-// Every number in the numeric attributes of e and its descendants must be finite. Recursive:
-// read_raw() has refused nesting deeper than kMaxXmlDepth.
+// Every number in the numeric attributes of e and its descendants must be finite. Linear in the
+// attribute's length: the message naming it is built only on error. Recursive: read_raw() has
+// refused nesting deeper than kMaxXmlDepth.
 void check_numbers(const TiXmlElement *e, const std::string &owner)
 {
     for (const TiXmlAttribute *a = e->FirstAttribute(); a; a = a->Next()) {
         if (!kNumericAttributes.count(a->Name())) continue;
+        auto fail = [&](const std::string &tok, const char *problem, const char *fix) {
+            throw InputError(owner, "<" + e->ValueStr() + " " + a->Name() + "=\"" + excerpt(a->ValueStr()) + "\">: '" +
+                                        excerpt(tok) + "' " + problem, fix);
+        };
         std::istringstream tokens(a->ValueStr());
         std::string tok;
         while (tokens >> tok) {
-            std::string where = "<" + e->ValueStr() + " " + a->Name() + "=\"" + a->ValueStr() + "\">";
             char *end = nullptr;
             double v = std::strtod(tok.c_str(), &end);
-            if (end == tok.c_str() || *end != '\0')
-                throw InputError(owner, where + ": '" + tok + "' is not a number",
-                                 "write decimal numbers separated by spaces");
-            if (!std::isfinite(v))
-                throw InputError(owner, where + ": '" + tok + "' is not a finite number",
-                                 "write a finite value in meters or radians");
+            if (end == tok.c_str() || *end != '\0') fail(tok, "is not a number", "write decimal numbers separated by spaces");
+            if (!std::isfinite(v)) fail(tok, "is not a finite number", "write a finite value in meters or radians");
         }
     }
     for (const TiXmlElement *c = e->FirstChildElement(); c; c = c->NextSiblingElement()) check_numbers(c, owner);
