@@ -52,6 +52,7 @@ expect_error $B/bad_floating.urdf "joint 'free'" "floating" "not supported" "fix
 expect_error $B/bad_planar.urdf "joint 'slide2d'" "planar" "not supported" "prismatic"
 expect_error $B/bad_unknown_type.urdf "joint 'j1'" "unknown type 'hinge'" "revolute, prismatic or fixed"
 expect_error $B/bad_zero_axis.urdf "joint 'j1'" "<axis> is the zero vector"
+expect_error $B/bad_axis_overflow.urdf "joint 'j1'" "<axis> is longer than a double holds (1.7e+308 1.7e+308 0)" "unit vector"
 expect_error $B/bad_nan_origin.urdf "joint 'j1'" "<origin xyz=" "'nan'" "not a finite number"
 expect_error $B/bad_inf_axis.urdf "joint 'j1'" "<axis xyz=" "'inf'" "not a finite number"
 expect_error $B/bad_nan_limit.urdf "joint 'j1'" "<limit velocity=" "'NaN'" "not a finite number"
@@ -136,6 +137,13 @@ expect_error "$tmp/long_origin.urdf" "joint 'j'" "urdfdom: Parser found 320000 e
 [ "$(wc -c <"$tmp/stderr")" -lt 1000 ] && ok || bad "the message on a long vector is $(wc -c <"$tmp/stderr") bytes"
 sed 's/zero/zero'"$(printf 'z%.0s' $(seq 100))"'/' $B/bad_not_a_number.urdf >"$tmp/long_word.urdf"
 expect_error "$tmp/long_word.urdf" '<origin xyz="0.5 zerozzz' '... (110 characters)">' "' is not a number"
+
+# An axis is normalised without overflow or underflow (1e200 0 0 was generated as { 0, 0, 0 }).
+for axis in "1e200 0 0:1.0f, 0.0f, 0.0f" "0 -1e-200 0:0.0f, -1.0f, 0.0f"; do
+  sed "s/0 0 0/${axis%%:*}/" $B/bad_zero_axis.urdf >"$tmp/axis.urdf"
+  if "$URDFGEN" "$tmp/axis.urdf" "$tmp/axis.c" >/dev/null 2>"$tmp/stderr" && grep -qF ".axis = { ${axis#*:} }," "$tmp/axis.c"; then ok
+  else bad "axis ${axis%%:*}: $(cat "$tmp/stderr") $(grep -F .axis "$tmp/axis.c")"; fi
+done
 
 # --- good input ------------------------------------------------------------------------------
 # expect_good URDF 'STDOUT' [OPTIONS...]: exit 0, the summary line, and C that compiles cleanly.

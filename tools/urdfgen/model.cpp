@@ -86,10 +86,16 @@ GenJoint movable_joint(const urdf::Joint &uj, int parent, const Eigen::Isometry3
     g.parent = parent;
     g.prismatic = uj.type == urdf::Joint::PRISMATIC;
     g.origin = origin;
+    // Any finite direction, as KDL reads it: stableNorm() neither overflows (1e200 0 0) nor underflows.
     Eigen::Vector3d axis(uj.axis.x, uj.axis.y, uj.axis.z);
-    if (!(axis.norm() > 1e-12))
+    const double length = axis.stableNorm();
+    if (!(length > 0))
         throw InputError(owner, "<axis> is the zero vector", "give the motion direction, e.g. <axis xyz=\"0 0 1\"/>");
-    g.axis = axis.normalized();
+    if (!std::isfinite(length))
+        throw InputError(owner, "<axis> is longer than a double holds (" + num(axis.x()) + " " + num(axis.y()) + " " +
+                                    num(axis.z()) + ")",
+                         "give the motion direction as a unit vector, e.g. <axis xyz=\"0 0 1\"/>");
+    g.axis = axis / length;
     const urdf::JointLimits &lim = *uj.limits;  // read_raw() made sure <limit> exists
     g.lower = lim.lower;
     g.upper = lim.upper;
