@@ -59,6 +59,9 @@ expect_error $B/bad_nan_limit.urdf "joint 'j1'" "<limit velocity=" "'NaN'" "not 
 expect_error $B/bad_not_a_number.urdf "joint 'j1'" "<origin xyz=" "'zero' is not a number"
 expect_error $B/bad_vector_count.urdf "joint 'j1'" "urdfdom:" "3 expected"
 expect_error $B/bad_duplicate_joint.urdf "joint 'j1'" "used twice"
+expect_error $B/bad_no_movable_joint.urdf "robot 'r'" "has no movable joint" "add a revolute or prismatic joint"
+echo '<robot name="r"><link name="only"/></robot>' >"$tmp/one_link.urdf"
+expect_error "$tmp/one_link.urdf" "robot 'r'" "has no movable joint"
 expect_error $B/no_such_file.urdf "cannot read file" "No such file"
 expect_error $T/good/good_mixed.urdf "--ee link 'nope'" "no such link" -- --ee tool,nope
 expect_error $T/good/good_mixed.urdf "--ee link 'tool'" "listed twice" -- --ee tool,tool

@@ -177,6 +177,9 @@ GenModel build_model(const std::string &xml, const RawRobot &raw, const std::vec
         carrier[rj.child] = static_cast<int>(m.joints.size()) - 1;
         offset[rj.child] = Eigen::Isometry3d::Identity();
     }
+    if (m.joints.empty())
+        throw InputError("robot '" + raw.name + "'", "has no movable joint: the planner would have nothing to move",
+                         "add a revolute or prismatic joint");
 
     std::vector<std::string> ees = ee_links;
     if (ees.empty()) {
