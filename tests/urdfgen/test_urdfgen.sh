@@ -13,24 +13,42 @@ pass=0; fail=0
 ok() { pass=$((pass + 1)); }
 bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
 
-# expect_error FILE 'WORD'... [-- URDFGEN-OPTIONS...]: exit 1, one stderr line starting with
-# "urdfgen: FILE: " that contains every WORD, no stdout and no output file.
+# check_failure WHO OUT 'WORD'... -- COMMAND...: COMMAND exits 1 with no stdout and one stderr line
+# starting with "urdfgen: WHO: " that contains every WORD; OUT is as it was (absent, the same file,
+# a directory) and OUT.tmp is not left behind.
+check_failure() {
+  local who=$1 out=$2; shift 2
+  local words=()
+  while [ $# -gt 0 ] && [ "$1" != -- ]; do words+=("$1"); shift; done
+  shift
+  local before=absent
+  if [ -d "$out" ]; then before=dir; elif [ -e "$out" ]; then before=file; cp "$out" "$tmp/out.before"; fi
+  "$@" >"$tmp/stdout" 2>"$tmp/stderr"
+  local rc=$? msg; msg=$(cat "$tmp/stderr")
+  if [ $rc -ne 1 ]; then bad "$who: exit $rc, expected 1: $msg"; return; fi
+  if [ "$(wc -l <"$tmp/stderr")" -ne 1 ] || [ -s "$tmp/stdout" ]; then bad "$who: expected one stderr line, got: $msg $(cat "$tmp/stdout")"; return; fi
+  if [[ $msg != "urdfgen: $who: "* ]]; then bad "$who: message does not start with 'urdfgen: $who: ': $msg"; return; fi
+  for w in "${words[@]}"; do
+    grep -qiF -- "$w" "$tmp/stderr" || { bad "$who: message lacks '$w': $msg"; return; }
+  done
+  case $before in
+    absent) [ -e "$out" ] && { bad "$who: output file $out left behind"; return; } ;;
+    file) cmp -s "$out" "$tmp/out.before" || { bad "$who: $out changed"; return; } ;;
+    dir) [ -d "$out" ] || { bad "$who: directory $out replaced"; return; } ;;
+  esac
+  [ -e "$out.tmp" ] && { bad "$who: temporary $out.tmp left behind"; return; }
+  ok
+}
+
+# expect_error FILE 'WORD'... [-- URDFGEN-OPTIONS...]: urdfgen on FILE fails as check_failure says,
+# the message naming FILE.
 expect_error() {
   local file=$1; shift
   local words=() opts=()
   while [ $# -gt 0 ] && [ "$1" != -- ]; do words+=("$1"); shift; done
   [ $# -gt 0 ] && { shift; opts=("$@"); }
-  local out=$tmp/out.c; rm -f "$out"
-  "$URDFGEN" "${opts[@]}" "$file" "$out" >"$tmp/stdout" 2>"$tmp/stderr"
-  local rc=$? msg; msg=$(cat "$tmp/stderr")
-  if [ $rc -ne 1 ]; then bad "$file: exit $rc, expected 1: $msg"; return; fi
-  if [ "$(wc -l <"$tmp/stderr")" -ne 1 ] || [ -s "$tmp/stdout" ]; then bad "$file: expected one stderr line, got: $msg $(cat "$tmp/stdout")"; return; fi
-  if [[ $msg != "urdfgen: $file: "* ]]; then bad "$file: message does not start with 'urdfgen: $file: ': $msg"; return; fi
-  for w in "${words[@]}"; do
-    grep -qiF -- "$w" "$tmp/stderr" || { bad "$file: message lacks '$w': $msg"; return; }
-  done
-  if [ -e "$out" ] || [ -e "$out.tmp" ]; then bad "$file: output file left behind"; return; fi
-  ok
+  rm -f "$tmp/out.c"
+  check_failure "$file" "$tmp/out.c" "${words[@]}" -- "$URDFGEN" "${opts[@]}" "$file" "$tmp/out.c"
 }
 
 # --- one fixture per kind of bad input -----------------------------------------------------
@@ -63,6 +81,8 @@ expect_error $B/bad_no_movable_joint.urdf "robot 'r'" "has no movable joint" "ad
 echo '<robot name="r"><link name="only"/></robot>' >"$tmp/one_link.urdf"
 expect_error "$tmp/one_link.urdf" "robot 'r'" "has no movable joint"
 expect_error $B/no_such_file.urdf "cannot read file" "No such file"
+expect_error $B "cannot read file" "Is a directory"
+expect_error /dev/zero "larger than 16 MiB"
 expect_error $T/good/good_mixed.urdf "--ee link 'nope'" "no such link" -- --ee tool,nope
 expect_error $T/good/good_mixed.urdf "--ee link 'tool'" "listed twice" -- --ee tool,tool
 expect_error firmware/robots/three_arm_15.urdf "robot 'three_arm_15'" "expects the name 'other'" -- --expect-name other
@@ -147,6 +167,22 @@ for axis in "1e200 0 0:1.0f, 0.0f, 0.0f" "0 -1e-200 0:0.0f, -1.0f, 0.0f"; do
   if "$URDFGEN" "$tmp/axis.urdf" "$tmp/axis.c" >/dev/null 2>"$tmp/stderr" && grep -qF ".axis = { ${axis#*:} }," "$tmp/axis.c"; then ok
   else bad "axis ${axis%%:*}: $(cat "$tmp/stderr") $(grep -F .axis "$tmp/axis.c")"; fi
 done
+
+# An OUT.c that cannot be written: the message names it and the temporary, with a fix that fits the
+# error; the temporary is removed and an earlier OUT.c kept (a failed write left OUT.c.tmp, and the
+# hint said to check that the directory exists).
+D=firmware/robots/dual_arm_13.urdf
+check_failure "$tmp/no/dir/out.c" "$tmp/no/dir/out.c" "cannot create its temporary '$tmp/no/dir/out.c.tmp'" \
+  "No such file or directory" "create the directory first" -- "$URDFGEN" $D "$tmp/no/dir/out.c"
+mkdir "$tmp/dir.c"
+check_failure "$tmp/dir.c" "$tmp/dir.c" "cannot rename its temporary '$tmp/dir.c.tmp' (removed) to it" \
+  "Is a directory" "names a directory" -- "$URDFGEN" $D "$tmp/dir.c"
+echo "/* an earlier OUT.c */" >"$tmp/kept.c"
+# a file size limit of 1 KiB makes the write fail (the table is larger); ignoring SIGXFSZ, write() says EFBIG
+check_failure "$tmp/kept.c" "$tmp/kept.c" "cannot write its temporary '$tmp/kept.c.tmp' (removed)" "File too large" \
+  "ulimit -f" -- bash -c 'ulimit -f 1; trap "" XFSZ; exec "$@"' - "$URDFGEN" $D "$tmp/kept.c"
+check_failure "$tmp/no/dir/reg.c" "$tmp/no/dir/reg.c" "cannot create its temporary" "No such file or directory" \
+  -- "$URDFGEN" --registry "$tmp/no/dir/reg.c" three_arm_15
 
 # --- good input ------------------------------------------------------------------------------
 # expect_good URDF 'STDOUT' [OPTIONS...]: exit 0, the summary line, and C that compiles cleanly.

@@ -1,13 +1,10 @@
 // urdfgen: turns a URDF robot description into the constant C tables of the firmware (ks_model).
 //   urdfgen [--ee LINK[,LINK...]] [--expect-name NAME] IN.urdf OUT.c
 //   urdfgen --registry OUT.c NAME...
-// Bad input: one line "urdfgen: FILE: ELEMENT: what is wrong (how to fix)" on stderr, exit 1.
+// Bad input: one line "urdfgen: FILE: ELEMENT: what is wrong (how to fix)" on stderr, exit 1; an OUT.c that
+// cannot be written: "urdfgen: OUT.c: what failed: why (how to fix)", exit 1. Usage errors: exit 2.
 #include "urdfgen.h"
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -21,32 +18,6 @@ int usage(const std::string &why)
 {
     std::cerr << "urdfgen: " << why << "\n" << kUsage;
     return 2;
-}
-
-// Reads a whole file; throws InputError when it cannot.
-std::string read_file(const std::string &path)
-{
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw urdfgen::InputError("cannot read file", std::strerror(errno), "check the path");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-// Writes text to path through a temporary file, so a failed run never leaves a partial OUT.c.
-void write_file(const std::string &path, const std::string &text)
-{
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        out << text;
-        out.close();
-        if (!out) throw urdfgen::InputError("output file '" + path + "'", std::strerror(errno), "check that the directory exists");
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        std::remove(tmp.c_str());
-        throw urdfgen::InputError("output file '" + path + "'", std::strerror(errno), "check that the directory is writable");
-    }
 }
 
 std::vector<std::string> split_commas(const std::string &s)
@@ -64,8 +35,8 @@ int run_registry(const std::vector<std::string> &args)
     if (args.size() < 2) return usage("--registry needs OUT.c and at least one robot name");
     const std::string &out = args[0];
     try {
-        write_file(out, urdfgen::registry_to_c(std::vector<std::string>(args.begin() + 1, args.end())));
-    } catch (const urdfgen::InputError &e) {
+        urdfgen::write_file(out, urdfgen::registry_to_c(std::vector<std::string>(args.begin() + 1, args.end())));
+    } catch (const std::runtime_error &e) {  // InputError or WriteError: both are about OUT.c
         std::cerr << "urdfgen: " << out << ": " << e.what() << "\n";
         return 1;
     }
@@ -101,17 +72,20 @@ int main(int argc, char **argv)
     if (files.size() != 2) return usage("expected IN.urdf and OUT.c");
     const std::string &in = files[0], &out = files[1];
     try {
-        std::string xml = read_file(in);
+        std::string xml = urdfgen::read_file(in);
         urdfgen::RawRobot raw = urdfgen::read_raw(xml);
         if (!expect_name.empty() && raw.name != expect_name)
             throw urdfgen::InputError("robot '" + raw.name + "'", "the build expects the name '" + expect_name + "'",
                                       "make <robot name> equal to the file's base name");
         urdfgen::GenModel m = urdfgen::build_model(xml, raw, ees);
-        write_file(out, urdfgen::model_to_c(m, in));
+        urdfgen::write_file(out, urdfgen::model_to_c(m, in));
         std::cout << m.name << ": " << m.joints.size() << " joints, " << m.ees.size() << " EEs, "
                   << (m.task_dim == 3 ? "planar" : "spatial") << " (task_dim " << m.task_dim << ")\n";
     } catch (const urdfgen::InputError &e) {
         std::cerr << "urdfgen: " << in << ": " << e.what() << "\n";
+        return 1;
+    } catch (const urdfgen::WriteError &e) {
+        std::cerr << "urdfgen: " << out << ": " << e.what() << "\n";
         return 1;
     }
     return 0;

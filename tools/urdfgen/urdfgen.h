@@ -15,6 +15,21 @@ struct InputError : std::runtime_error {
         : std::runtime_error(element + ": " + problem + " (" + fix + ")") {}
 };
 
+// OUT.c cannot be written. what() is "what failed: why (how to fix)"; main() prefixes "urdfgen: OUT.c: ".
+struct WriteError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// A larger input file is refused unread (/dev/zero would fill the memory).
+constexpr size_t kMaxUrdfBytes = size_t(16) << 20;
+
+// The whole file at path; throws InputError when it cannot be read or exceeds kMaxUrdfBytes.
+std::string read_file(const std::string &path);
+
+// Writes text to path through path.tmp, renamed onto path when complete: a failed run leaves
+// neither a partial OUT.c nor the temporary. Throws WriteError.
+void write_file(const std::string &path, const std::string &text);
+
 // One <joint> element as written in the file.
 struct RawJoint {
     std::string name, type, parent, child;
