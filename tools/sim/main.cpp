@@ -25,7 +25,9 @@ void usage(std::FILE *f)
                  "Runs the scenarios (three_arm_reach, and the task files carry, pliers, rudder, wrench of\n"
                  "host/tasks/, or of $KINSYNC_TASKS when set), or the task file FILE, with the planner\n"
                  "combinations (traditional, subbase, traditional+network, subbase+network) and writes\n"
-                 "DIR/<scenario>/<combination>/log.csv per run and DIR/results.json (default DIR: build/sim).\n");
+                 "DIR/<scenario>/<combination>/log.csv per run and DIR/results.json (default DIR: build/sim).\n"
+                 "A task phase is at most %d periods (its duration / sim.dt + 1).\n",
+                 ks::kMaxTaskPeriods);
 }
 
 json metrics_json(const ks::RunMetrics &r)
@@ -92,6 +94,7 @@ int main(int argc, char **argv)
     std::vector<ks::Scenario> scenarios;
     try {
         scenarios = task_file.empty() ? ks::all_scenarios() : std::vector<ks::Scenario>{ks::task_scenario(task_file)};
+        for (const auto &sc : scenarios) ks::task_periods(sc);  // refused before anything runs
     } catch (const ks::TaskFileError &e) {
         std::fprintf(stderr, "kinsync-sim: %s\n", e.what());
         return 2;

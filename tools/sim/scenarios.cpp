@@ -34,6 +34,7 @@ Scenario task_scenario(const std::string &path)
     TaskFile t = load_task_for_robot(path);
     Scenario s;
     s.name = t.name;
+    s.path = path;
     s.robot = t.robot;
     s.params = t.sim_params;
     s.start = t.start;

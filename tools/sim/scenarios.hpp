@@ -15,6 +15,7 @@ namespace ks {
 
 struct Scenario {
     std::string name;         // three_arm_reach, carry, pliers, rudder
+    std::string path;         // the task file it comes from ("" for three_arm_reach)
     std::string robot;        // URDF robot name
     ks_params params;         // method and network are set per run
     std::vector<float> start; // joint positions at period 0 (rad)

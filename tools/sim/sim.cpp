@@ -1,7 +1,10 @@
 #include "sim.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <iomanip>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 extern "C" {
@@ -28,6 +31,13 @@ Eigen::Isometry3d to_frame(const ks_pose &p)
 
 namespace {
 
+std::string num(double v, int digits)
+{
+    std::ostringstream s;
+    s << std::setprecision(digits) << v;
+    return s.str();
+}
+
 void csv_header(std::FILE *f, const ks_model &m)
 {
     std::fprintf(f, "k,t,phase,status,vel_scale,clamped");
@@ -41,6 +51,17 @@ void csv_header(std::FILE *f, const ks_model &m)
 }
 
 }  // namespace
+
+int task_periods(const Scenario &sc)
+{
+    if (sc.task.duration <= 0.0) return sc.static_periods;
+    // In double: duration / dt may exceed any int (2e8 s at 0.05 s overflowed one, and nothing was simulated).
+    const double dt = sc.params.dt, periods = std::round(sc.task.duration / dt) + 1;
+    if (!(periods <= kMaxTaskPeriods))
+        throw TaskFileError(sc.path + ": duration: expected at most " + std::to_string(kMaxTaskPeriods) + " periods of sim.dt " +
+                            num(dt, 7) + " s, got " + num(sc.task.duration, 10) + " s, " + num(periods, 10) + " periods");
+    return static_cast<int>(periods);
+}
 
 RunMetrics run(const Scenario &sc, const Combination &c, const JointModel &jm, std::FILE *csv)
 {
@@ -60,7 +81,7 @@ RunMetrics run(const Scenario &sc, const Combination &c, const JointModel &jm, s
     const int ne = m->n_ees;
     const double dt = p.dt;
     const bool is_static = sc.task.duration <= 0.0;
-    const int task_periods = is_static ? sc.static_periods : static_cast<int>(std::lround(sc.task.duration / dt)) + 1;
+    const int n_task = task_periods(sc);
     RunMetrics r;
     r.periods_to_tol.assign(ne, std::nullopt);
     r.max_pos_err.assign(ne, 0.0);
@@ -71,7 +92,7 @@ RunMetrics run(const Scenario &sc, const Combination &c, const JointModel &jm, s
 
     std::vector<float> cmd(m->n_joints);
     ks_target tg[KS_MAX_EES];
-    for (int k = 0; task_k0 < 0 || k < task_k0 + task_periods; k++) {
+    for (int k = 0; task_k0 < 0 || k < task_k0 + n_task; k++) {
         bool in_task = task_k0 >= 0;
         double tau = in_task ? (k - task_k0) * dt : 0.0;
         double tau_next = (in_task && !is_static) ? tau + dt : 0.0;

@@ -27,6 +27,12 @@ struct RunMetrics {
 ks_pose to_pose(const Eigen::Isometry3d &f);
 Eigen::Isometry3d to_frame(const ks_pose &p);
 
+// Periods of a task phase at the most: as many as a reach phase may take (reach.periods_max).
+constexpr int kMaxTaskPeriods = 10000000;
+
+// Periods of sc's task phase; throws TaskFileError when its duration holds more than kMaxTaskPeriods.
+int task_periods(const Scenario &sc);
+
 // Runs scenario sc with combination c; writes one CSV row per period to csv when not null.
 RunMetrics run(const Scenario &sc, const Combination &c, const JointModel &jm, std::FILE *csv);
 
