@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# kinsync-sim's command line: --help (exit 0), task files it refuses (exit 2, nothing written).
+# kinsync-sim's command line and outputs: --help (exit 0), task files it refuses (exit 2, nothing
+# written), outputs that cannot be written (exit 1, the file named, no partial file, no "results in").
 # Finds the binary under $BUILD (default build).
 set -u
 cd "$(dirname "$0")/../.." || exit 1
@@ -27,6 +28,7 @@ expect() {
 # ---- --help and a run that works --------------------------------------------------------------------
 checks=$((checks + 1))
 "$SIM" --help >"$tmp/out" 2>&1 || fail "--help: exit $?"
+grep -qF "Exit status: 0" "$tmp/out" || fail "--help does not give the exit statuses"
 grep -qF "at most 10000000 periods" "$tmp/out" || fail "--help does not give the task-phase limit"
 checks=$((checks + 1))
 if "$SIM" "${QUICK[@]}" --out "$tmp/ok" >"$tmp/out" 2>"$tmp/err" && grep -qF "results in $tmp/ok/results.json" "$tmp/out" &&
@@ -45,6 +47,29 @@ task edge.json 's/"duration": 10.0/"duration": 500000/'
 expect 2 "got 500000 s, 10000001 periods" --task "$tmp/edge.json" --out "$tmp/edge"
 task tiny_dt.json 's/"dt": 0.05/"dt": 1e-30/'
 expect 2 "duration: expected at most 10000000 periods of sim.dt 1e-30 s, got 10 s" --task "$tmp/tiny_dt.json" --out "$tmp/tiny"
+
+# ---- outputs that cannot be written: exit 1 -----------------------------------------------------------
+# --out below a regular file: an uncaught filesystem_error aborted (exit 134)
+touch "$tmp/file"
+expect 1 "cannot create the directory $tmp/file/sub/three_arm_reach/subbase: Not a directory" "${QUICK[@]}" --out "$tmp/file/sub"
+# results.json that cannot be written (a directory): it printed "results in" and exited 0
+mkdir -p "$tmp/res/results.json"
+expect 1 "cannot write $tmp/res/results.json: Is a directory" "${QUICK[@]}" --out "$tmp/res"
+# a log.csv cut short by a full disk (a 100 KiB file size limit; ignoring SIGXFSZ, write() says EFBIG) is removed
+checks=$((checks + 1))
+bash -c 'ulimit -f 100; trap "" XFSZ; exec "$@"' - "$SIM" "${QUICK[@]}" --out "$tmp/full" >"$tmp/out" 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 1 ] || fail "log.csv over the size limit: exit $rc, want 1: $(cat "$tmp/err")"
+grep -qF "cannot write $tmp/full/three_arm_reach/subbase/log.csv (removed): File too large" "$tmp/err" ||
+  fail "log.csv over the size limit: $(cat "$tmp/err")"
+[ -e "$tmp/full/three_arm_reach/subbase/log.csv" ] && fail "the partial log.csv is left"
+[ -e "$tmp/full/results.json" ] && fail "results.json written after a failed log.csv"
+# the standard output
+checks=$((checks + 1))
+"$SIM" "${QUICK[@]}" --out "$tmp/stdout" >/dev/full 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 1 ] && grep -qF "cannot write the standard output: No space left on device" "$tmp/err" ||
+  fail "standard output on /dev/full: exit $rc: $(cat "$tmp/err")"
 
 echo "$checks checks, $fails failed"
 [ "$fails" -eq 0 ]

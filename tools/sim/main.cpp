@@ -5,11 +5,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "output.hpp"
 #include "sim.hpp"
 
 namespace fs = std::filesystem;
@@ -26,7 +26,9 @@ void usage(std::FILE *f)
                  "host/tasks/, or of $KINSYNC_TASKS when set), or the task file FILE, with the planner\n"
                  "combinations (traditional, subbase, traditional+network, subbase+network) and writes\n"
                  "DIR/<scenario>/<combination>/log.csv per run and DIR/results.json (default DIR: build/sim).\n"
-                 "A task phase is at most %d periods (its duration / sim.dt + 1).\n",
+                 "A task phase is at most %d periods (its duration / sim.dt + 1).\n"
+                 "Exit status: 0 done; 1 a run that fails or an output that cannot be written (the message\n"
+                 "names it; a partial file is removed); 2 a bad option or task file (nothing is written).\n",
                  ks::kMaxTaskPeriods);
 }
 
@@ -115,22 +117,22 @@ int main(int argc, char **argv)
     for (size_t n = 0; n < todo.size(); n++) {
         const auto &[sc, c] = todo[n];
         fs::path dir = fs::path(out) / sc.name / (joints == "ideal" ? c.name : c.name + "-lag");
-        fs::create_directories(dir);
-        std::FILE *csv = std::fopen((dir / "log.csv").c_str(), "w");
-        if (!csv) {
-            std::fprintf(stderr, "kinsync-sim: cannot write %s: %s\n", (dir / "log.csv").c_str(), std::strerror(errno));
-            return 1;
-        }
         auto t0 = std::chrono::steady_clock::now();
         ks::RunMetrics r;
         try {
-            r = ks::run(sc, c, jm, csv);
-        } catch (const std::exception &e) {
+            ks::make_output_dir(dir);
+            std::FILE *csv = ks::open_output(dir / "log.csv");
+            try {
+                r = ks::run(sc, c, jm, csv);
+            } catch (const std::runtime_error &) {
+                std::fclose(csv);
+                throw;
+            }
+            ks::close_output(csv, dir / "log.csv");
+        } catch (const std::runtime_error &e) {  // OutputError, or a scenario the planner refuses
             std::fprintf(stderr, "kinsync-sim: %s\n", e.what());
-            std::fclose(csv);
             return 1;
         }
-        std::fclose(csv);
         double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::printf("sim [%zu/%zu] %-16s %-20s %s joints: %d periods (reach %d%s), %.2f s\n", n + 1, todo.size(),
                     sc.name.c_str(), c.name.c_str(), joints.c_str(), r.periods, r.reach_periods,
@@ -146,7 +148,16 @@ int main(int argc, char **argv)
                         {"metrics", metrics_json(r)}});
     }
     fs::path res = fs::path(out) / (joints == "ideal" ? "results.json" : "results-lag.json");
-    std::ofstream(res) << runs.dump(2) << "\n";
+    try {
+        ks::write_output(res, runs.dump(2) + "\n");
+    } catch (const ks::OutputError &e) {
+        std::fprintf(stderr, "kinsync-sim: %s\n", e.what());
+        return 1;
+    }
     std::printf("sim: results in %s\n", res.c_str());
+    if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+        std::fprintf(stderr, "kinsync-sim: cannot write the standard output: %s\n", std::strerror(errno));
+        return 1;
+    }
     return 0;
 }
