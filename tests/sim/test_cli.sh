@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# kinsync-sim's command line and outputs: --help (exit 0), task files it refuses (exit 2, nothing
+# kinsync-sim's command line and outputs: --help (exit 0), bad options and task files (exit 2, nothing
 # written), outputs that cannot be written (exit 1, the file named, no partial file, no "results in").
 # Finds the binary under $BUILD (default build).
 set -u
@@ -35,7 +35,14 @@ if "$SIM" "${QUICK[@]}" --out "$tmp/ok" >"$tmp/out" 2>"$tmp/err" && grep -qF "re
    python3 -c 'import json, sys; assert json.load(open(sys.argv[1]))[0]["metrics"]["periods"] == 400' "$tmp/ok/results.json"; then :
 else fail "a quick run: $(cat "$tmp/out" "$tmp/err")"; fi
 
-# ---- task durations: the period count overflowed an int and nothing was simulated, exit 0 ------------
+# ---- bad options: exit 2 ------------------------------------------------------------------------------
+for tau in 0 -1 abc 5s 1e999 nan 11 ''; do
+  expect 2 "--tau '$tau' is not a time constant in (0, 10] s" "${QUICK[@]}" --joints lag --tau "$tau" --out "$tmp/tau"
+done
+[ -e "$tmp/tau" ] && fail "a bad --tau wrote $tmp/tau"
+expect 2 "--joints takes ideal or lag, not 'fast'" --joints fast
+
+# ---- task durations (2e8 s overflowed an int: nothing was simulated, and the exit status was 0) ------
 # task FILE SED: host/tasks/carry.json edited by SED, as FILE
 task() { sed "$2" host/tasks/carry.json >"$tmp/$1"; }
 task long.json 's/"duration": 10.0/"duration": 2e8/'

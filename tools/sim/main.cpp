@@ -67,7 +67,15 @@ int main(int argc, char **argv)
         else if (opt == "--task") task_file = value();
         else if (opt == "--combination") combination = value();
         else if (opt == "--out") out = value();
-        else if (opt == "--tau") jm.tau = std::atof(value().c_str());
+        else if (opt == "--tau") {
+            std::string v = value();
+            char *end = nullptr;
+            jm.tau = std::strtod(v.c_str(), &end);
+            if (end == v.c_str() || *end != '\0' || !(jm.tau > 0.0 && jm.tau <= 10.0)) {
+                std::fprintf(stderr, "kinsync-sim: --tau '%s' is not a time constant in (0, 10] s\n", v.c_str());
+                return 2;
+            }
+        }
         else if (opt == "--joints") {
             std::string v = value();
             if (v != "ideal" && v != "lag") {
@@ -84,11 +92,6 @@ int main(int argc, char **argv)
             return 2;
         }
     }
-    if (!(jm.tau > 0.0)) {
-        std::fprintf(stderr, "kinsync-sim: --tau must be a positive number of seconds\n");
-        return 2;
-    }
-
     if (!task_file.empty() && scenario != "all") {
         std::fprintf(stderr, "kinsync-sim: give --scenario or --task, not both\n");
         return 2;
