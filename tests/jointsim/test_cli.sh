@@ -2,7 +2,8 @@
 # kinsync-jointsim's command line: --help (exit 0, every option and action), bad options (exit 2, a message
 # naming the option, before any CAN is touched), runtime errors (exit 1): a kernel without CAN (this
 # machine: socket(AF_CAN) fails, and the message must say so) or, on a kernel with CAN (the rig's guest),
-# an interface that does not exist. Finds the binary under $BUILD (default build).
+# an interface that does not exist; a failed start leaves the --log file as it was. Finds the binary
+# under $BUILD (default build).
 set -u
 BIN=${BUILD:-build}/rel/tools/jointsim/kinsync-jointsim
 PROG=kinsync-jointsim
@@ -120,6 +121,15 @@ fi
 [ -e "$tmp/ctl" ] && fail "a failed start left the control FIFO $tmp/ctl"
 # a log file named with --log gets the message on stderr all the same
 expect 1 "CAN" --can ksjs-none0 --robot "$ROBOT" --log "$tmp/js.log"
+# the log is created only once the bus is open: a failed start neither creates it nor truncates an
+# earlier one (it did truncate it)
+[ -e "$tmp/js.log" ] && fail "a failed start created the log $tmp/js.log"
+echo "an earlier run's log" >"$tmp/earlier.log"
+expect 1 "CAN" --can ksjs-none0 --robot "$ROBOT" --log "$tmp/earlier.log"
+[ "$(cat "$tmp/earlier.log")" = "an earlier run's log" ] || fail "a failed start changed the earlier log: $(cat "$tmp/earlier.log")"
+# a log that cannot be written is still refused before the bus is opened, and left as it was
+expect 1 "cannot write the log '$tmp': Is a directory" --can ksjs-none0 --robot "$ROBOT" --log "$tmp"
+expect 1 "cannot write the log '': No such file or directory" --can ksjs-none0 --robot "$ROBOT" --log ''
 
 echo "$checks checks, $fails failed"
 [ "$fails" -eq 0 ]

@@ -5,6 +5,8 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <getopt.h>
+#include <libgen.h>
+#include <limits.h>
 #include <math.h>
 #include <poll.h>
 #include <signal.h>
@@ -307,6 +309,27 @@ static int parse_start(const char *s, double *q, int max)
     }
 }
 
+/* The log is created only once the bus is open, so that a failed start leaves an earlier log as it was.
+ * Until then this checks, without touching it, that it can be: a file we may write, or a new one in a
+ * directory we may write. */
+static void check_log_path(const char *path)
+{
+    struct stat st;
+    char dir[PATH_MAX];
+    int err = 0;
+    if (*path == '\0')
+        err = ENOENT;
+    else if (stat(path, &st) == 0)
+        err = S_ISDIR(st.st_mode) ? EISDIR : access(path, W_OK) != 0 ? errno : 0;
+    else if (errno != ENOENT)
+        err = errno;
+    else if (snprintf(dir, sizeof dir, "%s", path) >= (int)sizeof dir)
+        err = ENAMETOOLONG;
+    else if (access(dirname(dir), W_OK | X_OK) != 0)
+        err = errno;
+    if (err != 0) die(EXIT_RUNTIME, "cannot write the log '%s': %s", path, strerror(err));
+}
+
 static void list_robots(void)
 {
     fprintf(stderr, "robots:");
@@ -388,17 +411,19 @@ int main(int argc, char **argv)
         if (injects[i].a.node > n)
             die(EXIT_USAGE, "--inject: node %u does not exist (drives are 1..%d)", (unsigned)injects[i].a.node, n);
 
-    log_fp = stderr;
-    if (log_path != NULL) {
-        log_fp = fopen(log_path, "w");
-        if (log_fp == NULL) die(EXIT_RUNTIME, "cannot write the log '%s': %s", log_path, strerror(errno));
-    }
+    if (log_path != NULL) check_log_path(log_path);
     clock_gettime(CLOCK_MONOTONIC, &t0);
 
     ks_lock_memory(PROG);
     open_can(ifname);
     control_in ctl;
     open_control(&ctl, control_path);
+    log_fp = stderr;
+    if (log_path != NULL && (log_fp = fopen(log_path, "w")) == NULL) {
+        int err = errno;
+        if (ctl.created) unlink(ctl.path);
+        die(EXIT_RUNTIME, "cannot write the log '%s': %s", log_path, strerror(err));
+    }
 
     sigset_t mask;
     sigemptyset(&mask);
