@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# tools/urdfgen: error messages on bad URDF, and generated C on good URDF (compiles with the
-# firmware warnings, right tree, task_dim, EE poses, agreement with the paper's kinematics).
+# tools/urdfgen: error messages on bad URDF, hostile input (deep nesting, long attributes, odd axes,
+# an OUT.c that cannot be written), and generated C on good URDF (compiles with the firmware
+# warnings, right tree, task_dim, EE poses, agreement with the paper's kinematics).
 # Usage: tests/urdfgen/test_urdfgen.sh [URDFGEN]   (default: ${BUILD:-build}/rel/tools/urdfgen/urdfgen)
 set -u
 cd "$(dirname "$0")/../.." || exit 1
