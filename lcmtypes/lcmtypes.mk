@@ -1,6 +1,8 @@
 # lcmtypes: C, C++, Java and Python generated from lcmtypes/*.lcm by lcm-gen under $(BUILD)/lcmtypes/,
-# the Java classes compiled into the jar lcm-spy loads (make spy).
-#   $(LCMTYPES_CPP)   stamp: C++ headers in $(BUILD)/lcmtypes/cpp/kinsync/*.hpp (-I$(BUILD)/lcmtypes/cpp)
+# the Java classes compiled into the jar lcm-spy loads (make spy); beside the C++ types, the messages'
+# layout for the bounds check before decoding (lcm_schema.py, docs/lcm.md).
+#   $(LCMTYPES_CPP)   stamp: C++ headers in $(BUILD)/lcmtypes/cpp/kinsync/*.hpp (-I$(BUILD)/lcmtypes/cpp),
+#                     the layout in $(BUILD)/lcmtypes/cpp/ks_lcm_schema.hpp (for host/gateway/lcm_bounds.hpp)
 #   $(LCMTYPES_C)     stamp: C sources and headers in $(BUILD)/lcmtypes/c/
 #   $(LCMTYPES_PY)    stamp: Python package in $(BUILD)/lcmtypes/python/kinsync/
 #   $(LCMTYPES_JAR)   the jar
@@ -14,9 +16,12 @@ LCMTYPES_JAR := $(LCMTYPES_DIR)/kinsync_lcmtypes.jar
 LCM_JAR := /usr/share/java/lcm.jar
 LCM_LIBS := -llcm
 
-$(LCMTYPES_CPP): $(LCMTYPES_SRC) | $(DEPS_STAMP)
+LCM_SCHEMA := lcmtypes/lcm_schema.py
+
+$(LCMTYPES_CPP): $(LCMTYPES_SRC) $(LCM_SCHEMA) | $(DEPS_STAMP)
 	@rm -rf $(@D) && mkdir -p $(@D)
 	lcm-gen -x --cpp-hpath $(@D) $(LCMTYPES_SRC)
+	$(PYTHON) $(LCM_SCHEMA) --cpp $(@D)/ks_lcm_schema.hpp $(LCMTYPES_SRC)
 	@touch $@
 $(LCMTYPES_C): $(LCMTYPES_SRC) | $(DEPS_STAMP)
 	@rm -rf $(@D) && mkdir -p $(@D)

@@ -7,13 +7,15 @@
 
 namespace ks::gw {
 
-bool command_from_lcm(const void *data, int len, ks_link_command &out, std::string &why, bool &decoded)
+bool command_from_lcm(const void *data, int len, ks_link_command &out, std::string &why, bool &decoded,
+                      bool explain_decode)
 {
     kinsync::ks_command_t m{};
-    decoded = lcm_decode(data, len, m);
-    char b[160];
+    decoded = lcm_decode(data, len, m, explain_decode ? &why : nullptr);
+    char b[400];
     if (!decoded) {
-        std::snprintf(b, sizeof b, "COMMAND: %d bytes do not decode as ks_command_t", len);
+        if (!explain_decode) return false;
+        std::snprintf(b, sizeof b, "COMMAND: %d bytes do not decode as ks_command_t: %s", len, why.c_str());
         why = b;
         return false;
     }

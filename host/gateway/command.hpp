@@ -11,7 +11,9 @@ extern "C" {
 namespace ks::gw {
 
 // Decodes and checks one COMMAND message. True with out set when the firmware can act on it; false
-// with why set ("COMMAND: ...") otherwise. decoded tells a decode failure from a refused command.
-bool command_from_lcm(const void *data, int len, ks_link_command &out, std::string &why, bool &decoded);
+// with why set ("COMMAND: ...", for a decode failure only when explain_decode) otherwise. decoded tells
+// a decode failure from a refused command.
+bool command_from_lcm(const void *data, int len, ks_link_command &out, std::string &why, bool &decoded,
+                      bool explain_decode = true);
 
 }  // namespace ks::gw

@@ -14,7 +14,8 @@ enum class Reject {
     CanDlc,         // a known id with another length than the DBC's
     CanNode,        // a drive frame (EMCY, TPDO1, RPDO1) of a node the robot does not have
     CanValue,       // a firmware frame with a value outside its DBC range (state, reason, EE index, node, NaN)
-    LcmDecode,      // an LCM message that does not decode as its channel's type (truncated, garbled, other type)
+    LcmDecode,      // an LCM message that is no message of its channel's type (lcm_bounds.hpp: other type hash, a
+                    // string length or array count that does not fit, truncated, trailing bytes; > 64 KiB)
     LcmFrames,      // OBJECT_POSES: more than KS_LINK_MAX_FRAMES frames, or one frame id twice
     LcmFrameId,     // OBJECT_POSES: a frame id that is not an object frame of the task
     LcmNotFinite,   // OBJECT_POSES: NaN or infinite position, orientation or quality

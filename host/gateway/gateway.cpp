@@ -48,7 +48,7 @@ void Gateway::on_lcm(const std::string &channel, const void *data, int len, int6
 
 void Gateway::on_object_poses(const void *data, int len, int64_t now)
 {
-    PoseBatch b = poses_.on_message(data, len, now, clock_);
+    PoseBatch b = poses_.on_message(data, len, now, clock_, event_due(static_cast<int>(Reject::LcmDecode), now));
     n_.pose_msgs += b.decoded;
     n_.pose_seq_gaps += b.seq_gaps;
     n_.poses_unusable += b.unusable;
@@ -70,7 +70,7 @@ void Gateway::on_command(const void *data, int len, int64_t now)
     ks_link_command c;
     std::string why;
     bool decoded;
-    if (!command_from_lcm(data, len, c, why, decoded)) {
+    if (!command_from_lcm(data, len, c, why, decoded, event_due(static_cast<int>(Reject::LcmDecode), now))) {
         reject(decoded ? Reject::LcmCommand : Reject::LcmDecode, why, now);
         return;
     }
@@ -128,10 +128,16 @@ void Gateway::reject(Reject r, const std::string &text, int64_t now)
     event(static_cast<int>(r), reject_name(r), n_[r], text, now);
 }
 
+bool Gateway::event_due(int key, int64_t now) const
+{
+    const size_t k = static_cast<size_t>(key);
+    return !event_any_[k] || now - event_at_[k] >= cfg_.event_interval_us;
+}
+
 void Gateway::event(int key, const std::string &kind, int64_t count, const std::string &text, int64_t now)
 {
     const size_t k = static_cast<size_t>(key);
-    if (event_any_[k] && now - event_at_[k] < cfg_.event_interval_us) return;
+    if (!event_due(key, now)) return;
     event_any_[k] = true;
     event_at_[k] = now;
     auto f = fault_from_gateway(kind, count, text, now);

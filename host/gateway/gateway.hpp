@@ -79,6 +79,8 @@ private:
     void publish(const char *channel, Msg &m, int32_t &seq);
     // A gateway FAULTS event of kind `kind`, at most one per kind per event_interval_us.
     void event(int key, const std::string &kind, int64_t count, const std::string &text, int64_t now);
+    // Would an event of this key go out now (else its text is not needed).
+    bool event_due(int key, int64_t now) const;
 
     GatewayConfig cfg_;
     GatewayIo io_;

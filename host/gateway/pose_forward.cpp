@@ -99,13 +99,15 @@ void PoseForwarder::count_seq(const std::string &source, int32_t seq, PoseBatch 
     sources_.push_back({source, seq});
 }
 
-PoseBatch PoseForwarder::on_message(const void *data, int len, int64_t now, const ClockMap &clock)
+PoseBatch PoseForwarder::on_message(const void *data, int len, int64_t now, const ClockMap &clock, bool explain_decode)
 {
     PoseBatch b;
     kinsync::ks_object_poses_t m{};
-    if (!lcm_decode(data, len, m)) {
-        char t[120];
-        std::snprintf(t, sizeof t, "OBJECT_POSES: %d bytes do not decode as ks_object_poses_t", len);
+    std::string why;
+    if (!lcm_decode(data, len, m, explain_decode ? &why : nullptr)) {
+        char t[400] = "";
+        if (explain_decode)
+            std::snprintf(t, sizeof t, "OBJECT_POSES: %d bytes do not decode as ks_object_poses_t: %s", len, why.c_str());
         b.rejects.emplace_back(Reject::LcmDecode, t);
         return b;
     }

@@ -53,8 +53,9 @@ public:
     // n_frames: the task's object frames (valid ids 0..n_frames-1).
     PoseForwarder(int n_frames, PoseLimits limits = {});
 
-    // One OBJECT_POSES message (raw LCM bytes) at host time now.
-    PoseBatch on_message(const void *data, int len, int64_t now, const ClockMap &clock);
+    // One OBJECT_POSES message (raw LCM bytes) at host time now. A decode refusal gets its text only when
+    // explain_decode (it is reported): a flood of garbage costs no formatting.
+    PoseBatch on_message(const void *data, int len, int64_t now, const ClockMap &clock, bool explain_decode = true);
 
     const std::vector<FrameTrack> &tracks() const { return tracks_; }
 

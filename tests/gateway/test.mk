@@ -1,9 +1,9 @@
-# tests/gateway: the gateway core without sockets (CMocka, ASan + UBSan): pose conversion and forwarding,
+# tests/gateway: the gateway core without sockets (CMocka, ASan + UBSan): the LCM bounds check, pose conversion and forwarding,
 # clock mapping, task upload, telemetry -> LCM, malformed and random input; the loop's priority below
 # LCM's receive thread (test_rt); and kinsync-gateway's command
 # line (test_cli.py finds the rel binary from the BUILD environment variable).
 GW_TEST_DIR := $(BUILD)/san/tests/gateway
-GW_TESTS := test_pose test_clock test_task test_telemetry test_joints test_fuzz
+GW_TESTS := test_lcm_bounds test_pose test_clock test_task test_telemetry test_joints test_fuzz
 GW_TEST_BINS := $(addprefix $(GW_TEST_DIR)/,$(GW_TESTS))
 GW_RT_TEST := $(GW_TEST_DIR)/test_rt
 

@@ -1,8 +1,9 @@
 /* Malformed and random input: 10^5 random CAN frames, each classified here from the DBC's id ranges and
- * lengths (docs/bus.md) to predict the reject kind the gateway must count; 10^5 random LCM byte strings
- * and mutated (bit-flipped, truncated, extended) valid messages on OBJECT_POSES and COMMAND, each either
- * decoded or counted as a decode reject. Whatever the gateway publishes meanwhile must decode, with seq
- * +1 per message on each channel. ASan and UBSan watch for the rest. KS_FUZZ_SEED changes the streams. */
+ * lengths (docs/bus.md) to predict the reject kind the gateway must count; 10^6 random LCM byte strings
+ * and damaged valid messages (bytes changed, lengths and counts overwritten, cut, extended) on each of
+ * OBJECT_POSES and COMMAND, each either decoded or counted as refused. Whatever the gateway publishes
+ * meanwhile must decode, with seq +1 per message on each channel. ASan and UBSan watch for the rest.
+ * KS_FUZZ_SEED changes the streams. */
 #include <cmath>
 #include <csetjmp>
 #include <cstdarg>
@@ -10,6 +11,9 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <algorithm>
+#include <functional>
+#include <iterator>
 #include <map>
 
 #include "gw_fixture.hpp"
@@ -23,7 +27,7 @@ using ks::gw::Reject;
 
 namespace {
 
-const int kFrames = 100000, kMessages = 100000;
+const int kFrames = 100000, kMessages = 1000000;
 
 uint64_t seed() { return std::getenv("KS_FUZZ_SEED") ? std::strtoull(std::getenv("KS_FUZZ_SEED"), nullptr, 0) : 1; }
 
@@ -138,38 +142,87 @@ void test_random_can_frames(void **)
     assert_int_equal(n.lcm_rejects(), 0);
 }
 
-// Random bytes, and valid messages with random damage, on one channel. Returns messages fed.
-int64_t feed_random(ks::gw::Gateway &gw, const char *channel, const std::vector<uint8_t> &valid, ks_test_rng *g, int64_t &now)
+// One damaged or random message into b, from the valid encodings of the channel's type (and one of
+// another type): noise, noise after the right type hash, 1..4 bytes changed, cut or extended, a length
+// or count value (INT32_MIN, -1, 0, ... as 2 or 4 big-endian bytes) written anywhere after the hash,
+// another type's message, two messages back to back.
+void damage(std::vector<uint8_t> &b, const std::vector<std::vector<uint8_t>> &valid, const std::vector<uint8_t> &other,
+            ks_test_rng *g)
 {
-    int64_t fed = 0;
-    for (int i = 0; i < kMessages; i++, fed++, now += 1000) {
-        const uint64_t r = ks_test_next(g);
-        std::vector<uint8_t> b;
-        switch (r % 4) {
-        case 0:  // random bytes
-            b.resize(static_cast<size_t>((r >> 8) % 200));
-            for (auto &x : b) x = static_cast<uint8_t>(ks_test_next(g));
-            break;
-        case 1:  // the right type hash, then random bytes
-            b.assign(valid.begin(), valid.begin() + 8);
-            b.resize(8 + static_cast<size_t>((r >> 8) % 200));
-            for (size_t k = 8; k < b.size(); k++) b[k] = static_cast<uint8_t>(ks_test_next(g));
-            break;
-        case 2:  // a valid message with 1..4 bytes changed
-            b = valid;
-            for (uint64_t k = 0; k <= ((r >> 8) & 3); k++) b[ks_test_next(g) % b.size()] ^= static_cast<uint8_t>(1 + ks_test_next(g) % 255);
-            break;
-        default:  // truncated or extended
-            b = valid;
-            b.resize(static_cast<size_t>((r >> 8) % (2 * valid.size())));
-            break;
+    static const int64_t values[] = {INT32_MIN, INT32_MIN + 1, -2, -1, 0, 1, 2, 3, 8, 0x7f, 0x80, 0xff, 0x7fff, 0x8000,
+                                     0xffff, 0x10000, INT32_MAX};
+    const uint64_t r = ks_test_next(g);
+    const std::vector<uint8_t> &v = valid[(r >> 4) % valid.size()];
+    auto noise = [&](size_t from, size_t to) {
+        b.resize(to);
+        for (size_t k = from; k < to; k += 8) {
+            const uint64_t x = ks_test_next(g);
+            std::memcpy(b.data() + k, &x, std::min<size_t>(8, to - k));
         }
+    };
+    switch (r % 7) {
+    case 0: noise(0, (r >> 8) % 200); break;
+    case 1:
+        b.assign(v.begin(), v.begin() + 8);
+        noise(8, 8 + (r >> 8) % 200);
+        break;
+    case 2:
+        b = v;
+        for (uint64_t k = 0; k <= ((r >> 8) & 3); k++) b[ks_test_next(g) % b.size()] ^= static_cast<uint8_t>(1 + ks_test_next(g) % 255);
+        break;
+    case 3:  // cut, or extended with zeros
+        b = v;
+        b.resize((r >> 8) % (2 * v.size()));
+        break;
+    case 4: {
+        b = v;
+        const int bytes = (r >> 8) & 1 ? 4 : 2;
+        const size_t at = 8 + (r >> 9) % (b.size() - 8 - static_cast<size_t>(bytes) + 1);
+        const uint64_t x = static_cast<uint64_t>(values[(r >> 32) % std::size(values)]);
+        for (int i = 0; i < bytes; i++) b[at + static_cast<size_t>(i)] = static_cast<uint8_t>(x >> (8 * (bytes - 1 - i)));
+        break;
+    }
+    case 5: b = other; break;
+    default:
+        b = v;
+        b.insert(b.end(), v.begin(), v.end());
+        break;
+    }
+}
+
+// Feeds kMessages damaged or random messages on channel; valid() gives the channel's valid encodings for
+// host time now (fresh stamps: the damaged poses reach every check).
+void feed_random(ks::gw::Gateway &gw, const char *channel, const std::function<std::vector<std::vector<uint8_t>>(int64_t)> &valid,
+                    const std::vector<uint8_t> &other, ks_test_rng *g, int64_t &now)
+{
+    std::vector<uint8_t> b;
+    std::vector<std::vector<uint8_t>> v = valid(now);
+    for (int i = 0; i < kMessages; i++, now += 1000) {
+        if (i % 256 == 0) v = valid(now);
+        damage(b, v, other, g);
         gw.on_lcm(channel, b.empty() ? nullptr : b.data(), static_cast<int>(b.size()), now);
         if (i % 64 == 0) gw.tick(now);
     }
-    return fed;
 }
 
+std::vector<std::vector<uint8_t>> valid_poses(int64_t now)
+{
+    const auto q = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()));
+    static int32_t seq = 0;
+    return {gwt::poses_msg(seq++, {}, "vision"),
+            gwt::poses_msg(seq++, {gwt::object_frame(1, now - 100, {0, 0, 1}, q, 0.5f)}, "taskgen"),
+            gwt::poses_msg(seq++, {gwt::object_frame(0, now - 200, {0.1, 0.2, 0.3}, q), gwt::object_frame(1, now - 200, {0, 0, 1}, q)})};
+}
+
+std::vector<std::vector<uint8_t>> valid_commands(int64_t)
+{
+    return {gwt::command_msg(KS_LINK_CMD_SET_PARAM, 0, 0, KS_LINK_PARAM_MU, 0.03f), gwt::command_msg(KS_LINK_CMD_STOP),
+            gwt::command_msg(KS_LINK_CMD_SET_MODE, 1, 1)};
+}
+
+// 10^6 random and damaged messages on each channel the gateway subscribes to (main.cpp: OBJECT_POSES,
+// COMMAND), through Gateway::on_lcm, the function its LCM callback calls. Every one is decoded or counted
+// as refused; everything published meanwhile decodes, seq +1; a valid message afterwards still goes through.
 void test_random_lcm(void **)
 {
     ks_test_rng g{seed() + 100};
@@ -178,30 +231,39 @@ void test_random_lcm(void **)
         Checker chk;
         ks::gw::Gateway gw(gwt::config(), chk.io());
         gw.on_can(gwt::status_frame(KS_LINK_STATE_READY, true, 0), now);
-        const auto q = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()));
-        auto valid = gwt::poses_msg(7, {gwt::object_frame(0, now, {0.1, 0.2, 0.3}, q), gwt::object_frame(1, now, {0, 0, 1}, q)});
-        gwt::feed(gw, "OBJECT_POSES", valid, now + 1000);
-        assert_int_equal(gw.counters().poses_sent, 2);  // the undamaged message goes through
-        const int64_t fed = feed_random(gw, "OBJECT_POSES", valid, &g, now);
+        feed_random(gw, "OBJECT_POSES", valid_poses, valid_commands(now)[0], &g, now);
+        const int64_t fed = kMessages;
         const auto &n = gw.counters();
         printf("OBJECT_POSES: %lld fed, %lld decoded, %lld decode rejects, %lld other rejects, %lld poses sent\n",
-               static_cast<long long>(fed), static_cast<long long>(n.pose_msgs - 1), static_cast<long long>(n[Reject::LcmDecode]),
-               static_cast<long long>(n.lcm_rejects() - n[Reject::LcmDecode]), static_cast<long long>(n.poses_sent - 2));
-        assert_int_equal(n.pose_msgs - 1 + n[Reject::LcmDecode], fed);
-        assert_true(n[Reject::LcmDecode] > fed / 2);
+               static_cast<long long>(fed), static_cast<long long>(n.pose_msgs), static_cast<long long>(n[Reject::LcmDecode]),
+               static_cast<long long>(n.lcm_rejects() - n[Reject::LcmDecode]), static_cast<long long>(n.poses_sent));
+        assert_int_equal(n.pose_msgs + n[Reject::LcmDecode], fed);
+        assert_true(n[Reject::LcmDecode] > fed / 3);
+        assert_true(n.pose_msgs > fed / 10);
+        assert_true(n.poses_sent > fed / 100);
+        const int64_t sent = n.poses_sent, can_tx = n.can_tx;
+        gwt::feed(gw, "OBJECT_POSES", valid_poses(now)[2], now);  // still healthy: both frames forwarded
+        assert_int_equal(n.poses_sent, sent + 2);
+        assert_int_equal(n.can_tx, can_tx + 8);
+        printf("published %lld messages, %lld bad\n", static_cast<long long>(chk.published), static_cast<long long>(chk.bad));
+        assert_true(chk.published > 0);
         assert_int_equal(chk.bad, 0);
     }
     {
         Checker chk;
         ks::gw::Gateway gw(gwt::config(), chk.io());
-        const auto valid = gwt::command_msg(KS_LINK_CMD_SET_PARAM, 0, 0, KS_LINK_PARAM_MU, 0.03f);
-        const int64_t fed = feed_random(gw, "COMMAND", valid, &g, now);
+        feed_random(gw, "COMMAND", valid_commands, valid_poses(now)[1], &g, now);
+        const int64_t fed = kMessages;
         const auto &n = gw.counters();
         printf("COMMAND: %lld fed, %lld sent, %lld refused, %lld decode rejects\n", static_cast<long long>(fed),
                static_cast<long long>(n.commands_sent), static_cast<long long>(n[Reject::LcmCommand]),
                static_cast<long long>(n[Reject::LcmDecode]));
         assert_int_equal(n.commands_sent + n[Reject::LcmCommand] + n[Reject::LcmDecode], fed);
-        assert_true(n.commands_sent > 0);
+        assert_true(n.commands_sent > fed / 10);
+        assert_true(n[Reject::LcmDecode] > fed / 3);
+        const int64_t sent = n.commands_sent;
+        gwt::feed(gw, "COMMAND", gwt::command_msg(KS_LINK_CMD_START), now);
+        assert_int_equal(n.commands_sent, sent + 1);
         assert_int_equal(chk.bad, 0);
     }
 }

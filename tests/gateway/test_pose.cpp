@@ -251,6 +251,33 @@ void test_message_rules(void **)
     }
 }
 
+// Issue 11: 24 bytes on OBJECT_POSES, the right type hash, utime and seq 0, and the string length of
+// `source` INT32_MIN. The generated decoder computed length - 1 (INT32_MAX) and copied 2 GiB: SIGSEGV
+// (under UBSan: the signed overflow). Now refused before it decodes, counted, reported; the gateway goes on.
+void test_string_length_int32_min(void **)
+{
+    Rig r;
+    const int64_t now = 5010000;
+    const std::vector<uint8_t> hostile = {0x5b, 0xc2, 0xbe, 0x39, 0xfb, 0x6c, 0x50, 0xb3, 0, 0, 0, 0, 0, 0, 0, 0,
+                                          0,    0,    0,    0,    0x80, 0,    0,    0};
+    gwt::feed(r.gw, "OBJECT_POSES", hostile, now);
+    assert_int_equal(r.gw.counters()[Reject::LcmDecode], 1);
+    assert_int_equal(r.gw.counters().lcm_rejects(), 1);
+    const auto faults = r.cap.take<kinsync::ks_fault_t>("FAULTS");
+    assert_int_equal(faults.size(), 1);
+    printf("FAULTS text: %s\n", faults[0].text.c_str());
+    assert_string_equal(faults[0].reason_name.c_str(), "lcm_decode");
+    assert_non_null(strstr(faults[0].text.c_str(), "OBJECT_POSES: 24 bytes do not decode as ks_object_poses_t: source "
+                                                   "(byte 20): string length -2147483648, 0 bytes left"));
+    // the same hash with a COMMAND's layout is named; a valid message still goes through
+    gwt::feed(r.gw, "COMMAND", hostile, now);
+    assert_int_equal(r.gw.counters()[Reject::LcmDecode], 2);
+    const auto f = gwt::object_frame(0, now - 1000, {0.1, 0.2, 0.3}, Eigen::Quaterniond::Identity());
+    gwt::feed(r.gw, "OBJECT_POSES", gwt::poses_msg(1, {f}), now);
+    assert_int_equal(r.gw.counters().poses_sent, 1);
+    assert_int_equal(r.pose_frames().size(), 4);
+}
+
 void test_seq_gaps(void **)
 {
     Rig r;
@@ -294,7 +321,8 @@ int main()
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_rotvec_against_angleaxis), cmocka_unit_test(test_path_to_firmware),
         cmocka_unit_test(test_frame_rules),              cmocka_unit_test(test_message_rules),
-        cmocka_unit_test(test_seq_gaps),                 cmocka_unit_test(test_fault_events_rate_limited),
+        cmocka_unit_test(test_string_length_int32_min),  cmocka_unit_test(test_seq_gaps),
+        cmocka_unit_test(test_fault_events_rate_limited),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
