@@ -9,6 +9,7 @@ Time 0 is the start of the object motion (targets start moving; under kinsync-vi
 camera, its true poses start moving), else the first RUN period.
 """
 import argparse
+import html
 import json
 import os
 import sys
@@ -82,7 +83,7 @@ def write_html(out_dir, title, summary, figures):
         f.write(f"<!doctype html><meta charset=utf-8><title>{title}</title>\n<style>body{{font-family:sans-serif;"
                 "margin:2em}td,th{border:1px solid #ccc;padding:3px 6px;font-size:13px}table{border-collapse:"
                 "collapse}img{max-width:100%}</style>\n")
-        f.write(f"<h1>{title}</h1>\n<p>From <code>{summary['log']}</code>; time 0 = {summary['time_zero']}. "
+        f.write(f"<h1>{title}</h1>\n<p>From <code>{html.escape(summary['log'])}</code>; time 0 = {summary['time_zero']}. "
                 "Numbers also in <a href=summary.json>summary.json</a>.</p>\n")
         f.write("<h2>Tracking</h2><table><tr><th>phase<th>EE<th>max pos err (mm)<th>RMS pos err (mm)"
                 "<th>max rot err (mrad)<th>RMS rot err (mrad)</tr>\n")
@@ -91,12 +92,19 @@ def write_html(out_dir, title, summary, figures):
                 f.write(f"<tr><td>{phase}<td>{ee}<td>{e['max_pos_err_m'] * 1e3:.4f}<td>{e['rms_pos_err_m'] * 1e3:.4f}"
                         f"<td>{e['max_rot_err_rad'] * 1e3:.4f}<td>{e['rms_rot_err_rad'] * 1e3:.4f}</tr>\n")
         f.write("</table>\n<h2>Messages</h2><table><tr><th>channel<th>messages<th>lost<th>undecodable"
-                "<th>out of order</tr>\n")
+                "<th>out of order<th>skipped<th>first undecodable</tr>\n")
         for ch, s in summary["channels"].items():
-            f.write(f"<tr><td>{ch}<td>{s['messages']}<td>{s['lost']}<td>{s['undecodable']}<td>{s['out_of_order']}</tr>\n")
-        f.write("</table>\n<h2>Faults and holds</h2><ul>\n")
+            f.write(f"<tr><td>{ch}<td>{s['messages']}<td>{s['lost']}<td>{s['undecodable']}<td>{s['out_of_order']}"
+                    f"<td>{s.get('skipped', 0)}<td>{html.escape(s['first_undecodable'] or '')}</tr>\n")
+        f.write("</table>\n")
+        if summary["log_damage"]:
+            f.write("<h2>Damaged stretches of the log (skipped)</h2><ul>\n")
+            for x in summary["log_damage"]:
+                f.write(f"<li>{html.escape(x)}</li>\n")
+            f.write("</ul>\n")
+        f.write("<h2>Faults and holds</h2><ul>\n")
         for x in summary["faults"] or ["none"]:
-            f.write(f"<li>{x}</li>\n")
+            f.write(f"<li>{html.escape(x)}</li>\n")  # FAULTS text comes from LCM: anyone can write it
         f.write("</ul>\n")
         for sub, name in figures:
             f.write(f"<h2>{sub}</h2><img src='{name}'>\n")

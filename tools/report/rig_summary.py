@@ -1,13 +1,14 @@
 #!/usr/bin/python3
 """Summary of a rig run or a real robot from its LCM log (numpy only, quick in the rig's guest):
 tracking errors per EE at the end of the reach and during the task, messages per channel (lost,
-undecodable, out of order), faults.
+undecodable, out of order, skipped), faults, damaged stretches of the log.
 
 usage: rig_summary.py LOG [--build BUILD] [--json FILE]
 Time 0 is the start of the object motion (targets start moving; under kinsync-vision's synthetic
 camera, its true poses start moving), else the first RUN period.
 """
 import argparse
+import collections
 import json
 import os
 import sys
@@ -29,16 +30,24 @@ def latest(times, stamps):
     return np.clip(np.searchsorted(stamps, times, side="right") - 1, 0, None)
 
 
-def columns(msgs):
-    """The paper-panel array, one row per EE_STATE message."""
-    ee = msgs["EE_STATE"]
-    js = msgs["JOINT_STATE"]
+def same_count(msgs, channel, field, stats):
+    """The messages of channel whose count field (n_ees, n_joints) has the log's most common value, and
+    that value; the others (another robot's, or a hostile publisher's) are counted in stats as skipped."""
+    n = collections.Counter(getattr(m, field) for _, m in msgs[channel]).most_common(1)[0][0]
+    kept = [(u, m) for u, m in msgs[channel] if getattr(m, field) == n]
+    stats[channel]["skipped"] = len(msgs[channel]) - len(kept)
+    return kept, n
+
+
+def columns(msgs, stats):
+    """The paper-panel array, one row per EE_STATE message (of the log's EE and joint count)."""
     ps = msgs["PLANNER_STATUS"]
-    if not ee or not js or not ps:
+    if not msgs["EE_STATE"] or not msgs["JOINT_STATE"] or not ps:
         missing = [c for c in ("EE_STATE", "JOINT_STATE", "PLANNER_STATUS") if not msgs[c]]
         fail(f"the log has no {', '.join(missing)} messages: was the gateway running and logged?")
+    ee, n_e = same_count(msgs, "EE_STATE", "n_ees", stats)
+    js, n_j = same_count(msgs, "JOINT_STATE", "n_joints", stats)
     t = np.array([u for u, _ in ee], dtype=float)
-    n_e, n_j = ee[0][1].n_ees, js[0][1].n_joints
     j_idx = latest(t, np.array([u for u, _ in js], dtype=float))
     p_idx = latest(t, np.array([u for u, _ in ps], dtype=float))
     names = ["utime", "run", "moving"]
@@ -109,8 +118,11 @@ def phase_errors(log, n_e, sel):
 
 def summarize(path, build):
     """(summary dict, panel array, EE count, time 0 in us, messages) of the log at path."""
-    msgs, stats, other = decode(path, build)
-    log, n_e = columns(msgs)
+    damage = []
+    msgs, stats, other = decode(path, build, damage)
+    for d in damage:
+        print(f"warning: {d}", file=sys.stderr)
+    log, n_e = columns(msgs, stats)
     t0, zero = time_zero(log, msgs)
     t = (log["utime"] - t0) * 1e-6
     reach_end = (t < 0) & (t >= -0.5) & (log["run"] > 0)  # the last half second before the motion
@@ -119,7 +131,7 @@ def summarize(path, build):
         "run_periods": int(log["run"].sum()),
         "reach_end": phase_errors(log, n_e, reach_end) if zero == "motion" else None,
         "task": phase_errors(log, n_e, (t >= 0) & (log["run"] > 0)),
-        "channels": stats, "other_channels": other,
+        "channels": stats, "other_channels": other, "log_damage": damage,
         "faults": [f"{(u - t0) * 1e-6:.2f} s {m.source}: {m.text}" for u, m in msgs["FAULTS"]],
     }
     return summary, log, n_e, t0, msgs
