@@ -6,7 +6,8 @@ from the same seed. Then:
 - a log with one value changed by one ulp, and a wrong message count, must make DecodeTest fail;
 - the log checker (tools/spy/logcheck.sh) passes the good log and, on a log with a seq gap, a
   message of the wrong type, a truncated message and a foreign channel, reports exactly those;
-- kinsync-lcmrec (the rig's recorder) refuses bad options (exit 2) and an unwritable log (exit 1);
+- kinsync-lcmrec (the rig's recorder) refuses bad options (exit 2) and an unwritable log (exit 1), and
+  records hostile messages (issue 11's, noise, empty, 200 KB) byte for byte, fed by LCM's file:// provider;
 - where lo has the LCM multicast route: the same messages published with Python lcm and recorded
   by lcm-logger pass DecodeTest and the checker too, and kinsync-lcmrec, recording beside it,
   writes the same messages in the same order (else this part says it is skipped).
@@ -14,7 +15,9 @@ Runs from the repo root; BUILD (default build) holds the jars and the Python typ
 """
 import json
 import os
+import random
 import signal
+import struct
 import subprocess
 import sys
 import tempfile
@@ -75,6 +78,36 @@ def lcmrec_errors(tmp):
         r = run([LCMREC, *args])
         check(f"kinsync-lcmrec {' '.join(args) or '(no arguments)'}: exit {code}, says '{text}'",
               r.returncode == code and text in r.stderr, r.stderr)
+
+
+def lcm_event(number, channel, data):
+    """One LCM log event, by the format (docs/lcm.md)."""
+    return struct.pack(">IqqII", 0xEDA1DA01, number, 1000 + number, len(channel), len(data)) + channel.encode() + data
+
+
+def lcmrec_hostile(tmp):
+    """kinsync-lcmrec, fed through LCM's log provider (file://, no network), records hostile messages byte
+    for byte: issue 11's 24 bytes on OBJECT_POSES, noise on every kinsync channel, an empty message, 200 KB,
+    a 63-character channel. It never decodes, so nothing of it can go wrong; the report judges them later."""
+    src, out = os.path.join(tmp, "hostile_in.lcm"), os.path.join(tmp, "hostile_rec.lcm")
+    r = random.Random(11)
+    msgs = [("OBJECT_POSES", bytes.fromhex("5bc2be39fb6c50b3" "0000000000000000" "00000000" "80000000")), ("COMMAND", b""),
+            ("EE_STATE", bytes(r.randrange(256) for _ in range(200000))), ("C" * 63, b"x")]
+    msgs += [(ch, bytes(r.randrange(256) for _ in range(r.randrange(1, 300))))
+             for ch in ("OBJECT_POSES", "COMMAND", "PLANNER_STATUS", "EE_STATE", "JOINT_STATE", "FAULTS") for _ in range(5)]
+    with open(src, "wb") as f:
+        for i, (ch, data) in enumerate(msgs):
+            f.write(lcm_event(i, ch, data))
+    rec = subprocess.Popen([LCMREC, "--lcm-url", f"file://{src}?speed=0", out], stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 20
+    while time.time() < deadline and (not os.path.exists(out) or os.path.getsize(out) < os.path.getsize(src)):
+        time.sleep(0.1)  # the same events make a file of the same size
+    rec.send_signal(signal.SIGTERM)
+    err = rec.communicate(timeout=10)[1]
+    got, want = events_of(out), [f"{ch} {data.hex()}" for ch, data in msgs]
+    check(f"kinsync-lcmrec records {len(msgs)} hostile messages byte for byte, exit 0",
+          rec.returncode == 0 and got == want and f"{len(msgs)} messages in" in err,
+          f"{err}\n{len(got or [])} events recorded, {len(want)} sent")
 
 
 def live_part(tmp):
@@ -140,6 +173,7 @@ def main():
         rc, out, _ = logcheck(os.path.join(tmp, "none.lcm"), tmp)
         check("logcheck exits 2 on a missing log", rc == 2 and "cannot read" in out, out)
         lcmrec_errors(tmp)
+        lcmrec_hostile(tmp)
         live_part(tmp)
     print(f"test_decode: {len(failures)} failed" if failures else "test_decode: all passed")
     return 1 if failures else 0

@@ -3,10 +3,12 @@
 // logger whose CPU is stopped for about 90 ms at the rig's ~330 messages/s loses some (docs/rig.md).
 //
 // usage: kinsync-lcmrec [--lcm-url URL] [--queue N] FILE   (SIGINT/SIGTERM: stop and close FILE)
-// exit 1: FILE or LCM cannot be opened, or a write failed; 2: bad options.
+// exit 1: FILE or LCM cannot be opened, or a write failed; 2: bad options. Messages are never decoded
+// (recorder.hpp); one of 2 GiB or more, which an LCM log cannot hold, is skipped and counted.
 #include <lcm/lcm.h>
 
 #include "lcm_receiver_first.hpp"
+#include "recorder.hpp"
 
 #include <cerrno>
 #include <csignal>
@@ -20,25 +22,6 @@ namespace {
 volatile std::sig_atomic_t g_stop = 0;
 
 void on_signal(int) { g_stop = 1; }
-
-struct Recorder {
-    lcm_eventlog_t *log = nullptr;
-    long messages = 0;
-    bool write_failed = false;
-};
-
-void on_message(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
-{
-    auto *r = static_cast<Recorder *>(user);
-    lcm_eventlog_event_t ev{};
-    ev.timestamp = rbuf->recv_utime;
-    ev.channellen = static_cast<int32_t>(std::strlen(channel));
-    ev.channel = const_cast<char *>(channel);
-    ev.datalen = static_cast<int32_t>(rbuf->data_size);
-    ev.data = rbuf->data;
-    if (lcm_eventlog_write_event(r->log, &ev) != 0) r->write_failed = true;
-    r->messages++;
-}
 
 [[noreturn]] void usage(const char *why)
 {
@@ -74,7 +57,7 @@ int main(int argc, char **argv)
     }
     if (!path) usage("no log file given");
 
-    Recorder r;
+    ks::lcmrec::Recorder r;
     r.log = lcm_eventlog_create(path, "w");
     if (!r.log) {
         std::fprintf(stderr, "kinsync-lcmrec: cannot write %s: %s\n", path, std::strerror(errno));
@@ -85,7 +68,7 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "kinsync-lcmrec: cannot open LCM (%s)\n", url ? url : "LCM_DEFAULT_URL or the default");
         return 1;
     }
-    lcm_subscription_t *sub = lcm_subscribe(lcm, ".*", on_message, &r);
+    lcm_subscription_t *sub = lcm_subscribe(lcm, ".*", ks::lcmrec::on_message, &r);
     lcm_subscription_set_queue_capacity(sub, static_cast<int>(queue));
     if (const std::string rt = ks::lcm_receiver_first(); !rt.empty()) std::fprintf(stderr, "kinsync-lcmrec: %s\n", rt.c_str());
     std::signal(SIGINT, on_signal);
@@ -100,6 +83,7 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "kinsync-lcmrec: writing %s failed after %ld messages\n", path, r.messages);
         return 1;
     }
+    if (r.too_big) std::fprintf(stderr, "kinsync-lcmrec: %ld messages too big for the log skipped\n", r.too_big);
     std::fprintf(stderr, "kinsync-lcmrec: %ld messages in %s\n", r.messages, path);
     return 0;
 }
