@@ -15,6 +15,10 @@ $(BUSTEST_CLI): $(BUSTEST_DIR)/codec_cli.o $(BUSTEST_OBJS)
 $(BUSTEST_CMOCKA): $(BUSTEST_DIR)/%: $(BUSTEST_DIR)/%.o $(BUSTEST_OBJS)
 	$(CC) $(BUSTEST_LDFLAGS) $^ -o $@ -lcmocka -lm
 
+# the frame-by-frame checks it shares with the libFuzzer harness (tests/fuzz)
+$(BUSTEST_DIR)/test_link_fuzz.o: INCLUDES += -Itests/fuzz
+$(BUSTEST_DIR)/test_link_fuzz: $(call objs,san,tests/fuzz/link_checks.c tests/fuzz/fz_check.c)
+
 # the script finds the venv (KS_VENV or ~/.cache/kinsync/venv) and $(BUSTEST_CLI) itself
 TESTS += tests/bus/test_dbc_codecs.py $(BUSTEST_CMOCKA)
 TEST_DEPS += $(BUSTEST_CLI) $(BUSTEST_CMOCKA)

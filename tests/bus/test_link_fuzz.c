@@ -1,7 +1,8 @@
 /* 10^5 random frames (ids 0..0x7FF, DLC 0..15, random bytes; half of them aimed at the host-link
  * and joint-bus ids) through ks_link_rx_frame, ks_link_setup_frame and every decoder of
- * firmware/link and firmware/bus, under ASan + UBSan. Besides not crashing: the counters account
- * for every frame, held poses are sane, and what decodes re-encodes to the same bytes.
+ * firmware/link and firmware/bus, under ASan + UBSan, with the frame-by-frame checks of
+ * tests/fuzz/link_checks.c (the libFuzzer harness's). Besides: the counters account for every frame
+ * over the whole run, held poses are sane, and every path was taken.
  * KS_FUZZ_SEED=N changes the frames. */
 #include <math.h>
 #include <setjmp.h>
@@ -16,6 +17,7 @@
 
 #include "ks_cia.h"
 #include "ks_link.h"
+#include "link_checks.h"
 
 #define N_FRAMES 100000
 
@@ -80,120 +82,6 @@ static ks_can_frame random_frame(void)
     return f;
 }
 
-static void expect_same_bytes(const ks_can_frame *a, const ks_can_frame *b, const uint8_t *mask)
-{
-    assert_int_equal(a->id, b->id);
-    assert_int_equal(a->dlc, b->dlc);
-    for (int i = 0; i < 8; i++) assert_int_equal(a->data[i] & mask[i], b->data[i] & mask[i]);
-}
-
-static const uint8_t all[8] = {0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};
-
-/* Every link decoder on f; what decodes must re-encode to the same bytes (reserved bits aside). */
-static void link_decoders(const ks_can_frame *f)
-{
-    ks_can_frame g;
-    ks_link_command c;
-    if (ks_link_dec_command(f, &c) == 0) {
-        (void)ks_link_cmd_name(c.command);
-        (void)ks_link_param_name(c.param);
-        (void)ks_link_command_check(&c);
-        if (c.method <= 1 && c.network <= 1 && isfinite(c.value)) {
-            assert_int_equal(ks_link_enc_command(&g, &c), 0);
-            expect_same_bytes(&g, f, all);
-        } else {
-            assert_int_equal(ks_link_enc_command(&g, &c), -1);
-        }
-    }
-    ks_link_task t;
-    if (ks_link_dec_task(f, &t) == 0) {
-        int rc = ks_link_enc_task(&g, &t);
-        assert_int_equal(rc, (t.field <= 5 && isfinite(t.value)) ? 0 : -1);
-        if (rc == 0) expect_same_bytes(&g, f, all);
-    }
-    ks_link_pose_part p;
-    if (ks_link_dec_pose_part(f, &p) == 0) {
-        assert_true(p.part < 4);
-        assert_true(isfinite(p.pos) && fabsf(p.pos) <= 2147.4837f);
-        assert_true(isfinite(p.rot) && fabsf(p.rot) <= 3.2768f);
-        assert_int_equal(ks_link_enc_pose_part(&g, &p), 0);
-        int32_t raw = (int32_t)ks_get_u32(f->data + 2);
-        if (p.part == KS_LINK_PART_STAMP || (raw < 16000000 && raw > -16000000)) {
-            expect_same_bytes(&g, f, all); /* positions below 16 m survive float exactly */
-        } else {
-            int64_t back = (int32_t)ks_get_u32(g.data + 2);
-            assert_true(llabs(back - raw) <= 123); /* half a float ulp at 2 km (122 um) + rounding */
-            const uint8_t rest[8] = {0xFF, 0xFF, 0, 0, 0, 0, 0xFF, 0xFF};
-            expect_same_bytes(&g, f, rest);
-        }
-    }
-    ks_link_status s;
-    if (ks_link_dec_status(f, &s) == 0) {
-        (void)ks_link_state_name(s.state);
-        (void)ks_link_reason_name(s.reason);
-        int rc = ks_link_enc_status(&g, &s);
-        assert_int_equal(rc, s.state <= 6 ? 0 : -1);
-        const uint8_t mask[8] = {0xFF, 0xFF, 0x07, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF}; /* bits 19..23 reserved */
-        if (rc == 0) expect_same_bytes(&g, f, mask);
-    }
-    ks_link_ee e;
-    if (ks_link_dec_ee(f, &e) == 0) {
-        assert_true(e.gain >= 1.0f && e.gain <= 1.65536f);
-        int rc = ks_link_enc_ee(&g, &e);
-        assert_int_equal(rc, isfinite(e.err_norm) ? 0 : -1);
-        const uint8_t mask[8] = {0xFF, 0x01, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF}; /* bits 9..15 reserved */
-        if (rc == 0) expect_same_bytes(&g, f, mask);
-    }
-    ks_link_loop l;
-    if (ks_link_dec_loop(f, &l) == 0) {
-        assert_int_equal(ks_link_enc_loop(&g, &l), 0);
-        expect_same_bytes(&g, f, all);
-    }
-    ks_link_fault x;
-    if (ks_link_dec_fault(f, &x) == 0) {
-        (void)ks_link_reason_name(x.reason);
-        assert_int_equal(ks_link_enc_fault(&g, &x), 0);
-        expect_same_bytes(&g, f, all);
-    }
-}
-
-/* Every joint-bus decoder on f; what decodes re-encodes to the same frame. */
-static void bus_decoders(const ks_can_frame *f)
-{
-    ks_can_frame g;
-    uint8_t a, b;
-    if (ks_dec_nmt(f, &a, &b) == 0) {
-        ks_enc_nmt(&g, a, b);
-        assert_memory_equal(g.data, f->data, 2);
-    }
-    if (ks_dec_heartbeat(f, &a, &b) == 0) {
-        assert_true(a >= 1 && a <= KS_BUS_MAX_NODE);
-        ks_enc_heartbeat(&g, a, b);
-        assert_int_equal(g.id, f->id);
-        assert_int_equal(g.data[0], f->data[0]);
-    }
-    ks_emcy e;
-    if (ks_dec_emcy(f, &a, &e) == 0) {
-        ks_enc_emcy(&g, a, &e);
-        expect_same_bytes(&g, f, all);
-    }
-    const uint32_t sdo_bases[2] = {KS_ID_SDO_TX, KS_ID_SDO_RX};
-    const uint32_t pdo_bases[2] = {KS_ID_TPDO1, KS_ID_RPDO1};
-    for (int i = 0; i < 2; i++) {
-        ks_sdo s;
-        if (ks_dec_sdo(f, sdo_bases[i], &a, &s) == 0) {
-            ks_enc_sdo(&g, sdo_bases[i], a, &s);
-            expect_same_bytes(&g, f, all);
-        }
-        ks_pdo p;
-        if (ks_dec_pdo(f, pdo_bases[i], &a, &p) == 0) {
-            ks_enc_pdo(&g, pdo_bases[i], a, &p);
-            assert_int_equal(g.id, f->id);
-            assert_memory_equal(g.data, f->data, 6);
-        }
-    }
-}
-
 static void test_fuzz(void **state)
 {
     (void)state;
@@ -209,17 +97,14 @@ static void test_fuzz(void **state)
     uint32_t pose_frames = 0, task_frames = 0, completed = 0, ready = 0;
     for (int n = 0; n < N_FRAMES; n++) {
         ks_can_frame f = random_frame();
-        int rc = ks_link_rx_frame(&rx, &f);
-        int is_pose = f.id >= KS_ID_LINK_POSE_X && f.id <= KS_ID_LINK_POSE_STAMP;
-        assert_int_equal(rc == -1, !is_pose);
-        pose_frames += (uint32_t)is_pose;
+        int rc = link_check_rx_frame(&rx, &f);
+        pose_frames += (uint32_t)(rc != -1);
         completed += (uint32_t)(rc == 1);
-        int rs = ks_link_setup_frame(&setup, &f);
-        assert_int_equal(rs == -1, f.id != KS_ID_LINK_TASK);
+        int rs = link_check_setup_frame(&setup, &f);
         task_frames += (uint32_t)(f.id == KS_ID_LINK_TASK);
         ready += (uint32_t)(rs == 1);
-        link_decoders(&f);
-        bus_decoders(&f);
+        link_check_decoders(&f);
+        bus_check_decoders(&f);
     }
     /* every pose-id frame: dropped (counted), stored in a completed pose, in a dropped partial
      * (at most 3 parts each) or in a pose still being assembled (at most 3 per frame id) */
@@ -234,15 +119,8 @@ static void test_fuzz(void **state)
             assert_int_equal(p->frame_id, id);
             for (int i = 0; i < 3; i++) assert_true(isfinite(p->p[i]) && isfinite(p->rv[i]));
         }
-    /* every task frame accepted or refused; the ready flag tells the truth */
+    /* every task frame accepted or refused (the ready flag is checked frame by frame) */
     assert_int_equal(setup.accepted + ks_link_setup_refused(&setup), task_frames);
-    int all_there = setup.n_ees > 0;
-    for (unsigned i = 0; i < setup.n_ees; i++) {
-        all_there &= setup.ee[i].have == 0x3F;
-        for (int k = 0; k < 6; k++)
-            if (setup.ee[i].have & (1u << k)) assert_true(isfinite(setup.ee[i].grasp[k]));
-    }
-    assert_int_equal(setup.ready, all_there);
     printf("fuzz: %u pose frames: %u complete, %u partial, %u out of order, %u bad frame id, %u malformed\n",
            pose_frames, rx.complete, rx.partial, rx.out_of_order, rx.bad_frame_id, rx.malformed);
     printf("fuzz: %u task frames: %u accepted (%u times ready), %u refused, %u resets\n", task_frames,
