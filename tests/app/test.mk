@@ -6,7 +6,7 @@ $(BUILD)/san/tests/app/test_targets: $(BUILD)/san/tests/app/test_targets.o $(cal
 	$(CC) $(SAN_LINK) -o $@ $^ -lcmocka -lm
 
 $(BUILD)/san/tests/app/%.o: INCLUDES += -Itools/jointsim -Itests/common
-$(BUILD)/san/tests/app/test_loop: $(call objs,san,tests/app/test_loop.c tests/app/loop_rig.c tools/jointsim/drive.c $(FW_SRC))
+$(BUILD)/san/tests/app/test_loop: $(call objs,san,tests/app/test_loop.c tests/app/loop_rig.c tests/app/rig_carry.c tools/jointsim/drive.c $(FW_SRC))
 	$(CC) $(SAN_LINK) -o $@ $^ -lcmocka -lm
 
 TESTS += $(APP_TEST_BINS)

@@ -14,33 +14,14 @@
 #include "ks_counts.h"
 #include "ks_math.h"
 #include "ks_robots.h"
-#include "loop_rig.h"
+#include "rig_carry.h"
 
 static loop_rig rig;
-static const float GOAL[13] = {-2.0f, 1.97f, 0.0f, -1.76f, -0.01f, 0.22f, 0.01f, -0.33f, 0.01f, 0.47f, 0.0f, 2.58f, -3.14f};
 
-/* Drives 0.1 rad from GOAL; the task: EE i at its pose in GOAL, frame 0 resting at the origin. */
 static void start_rig(void)
 {
-    const ks_model *m = ks_robot_find("dual_arm_13");
-    float q0[13];
-    for (int j = 0; j < 13; j++) q0[j] = GOAL[j] + ((j % 2) ? -0.1f : 0.1f);
-    rig_init(&rig, m, q0, 10000u);
-    assert_true(rig_run_until_state(&rig, KS_LINK_STATE_READY, 3000000u));
-    ks_kin k;
-    ks_fk(m, GOAL, &k);
-    ks_pose grasp[2];
-    for (int i = 0; i < 2; i++) {
-        memcpy(grasp[i].p, k.ee[i].p, sizeof grasp[i].p);
-        ks_rot_log(k.ee[i].r, grasp[i].rv);
-    }
-    rig_send_task(&rig, grasp);
-    rig.host_sends_poses = true;
-    rig_run(&rig, 100000u);
+    assert_true(rig_start_carry(&rig, NULL));
     assert_true(rig.app.task_ok);
-    rig_send_command(&rig, KS_LINK_CMD_START);
-    rig_run(&rig, 20000u);
-    assert_int_equal(rig.app.state, KS_LINK_STATE_RUN);
 }
 
 static int teardown(void **state)
@@ -64,7 +45,7 @@ static void test_reach(void **state)
     float q[13];
     for (int j = 0; j < 13; j++) q[j] = ks_from_counts(ks_drive_position(&rig.drive[j]), 0);
     ks_kin want, got;
-    ks_fk(m, GOAL, &want);
+    ks_fk(m, rig_carry_goal, &want);
     ks_fk(m, q, &got);
     for (int i = 0; i < 2; i++) {
         float dp[3], rel[9], rv[3];
