@@ -1,0 +1,4 @@
+<robot name="r">
+  <link name="base"/> <link name="a"/>
+  <joint name="j1" type="fixed"> <parent link="base"/> <child link="a"/> </joint>
+</robot>
