@@ -76,3 +76,18 @@ fuzz: $(call FUZZ_BIN,$(FUZZ))
 test-fuzz: $(FUZZ_TEST_CMDS) $(call FUZZ_BIN,$(FUZZ_TEST))
 	tests/run-all.sh $(FUZZ_TEST_CMDS)
 
+# make fuzz-seeds: tests/fuzz/corpus/ from the seed logs: the in-memory rig's candump (rig_candump.c)
+# and sample LCM messages (tests/lcmtypes/write_log.py); tests/fuzz/seeds.py does the same for a log
+# of the real rig (docs/fuzzing.md).
+FUZZ_RIG_CANDUMP := $(BUILD)/san/tests/fuzz/rig_candump
+FUZZ_VENV_PY := $${KS_VENV:-$$HOME/.cache/kinsync/venv}/bin/python
+$(BUILD)/san/tests/fuzz/%.o: INCLUDES += -Itests/app -Itools/jointsim
+$(FUZZ_RIG_CANDUMP): $(call objs,san,tests/fuzz/rig_candump.c tests/app/rig_carry.c tests/app/loop_rig.c tools/jointsim/drive.c $(FW_SRC))
+	$(CC) -fsanitize=address,undefined -o $@ $^ -lm
+.PHONY: fuzz-seeds
+fuzz-seeds: $(FUZZ_RIG_CANDUMP) $(LCMTYPES_PY)
+	@mkdir -p $(FUZZ_DIR)/seed-logs
+	$(FUZZ_RIG_CANDUMP) >$(FUZZ_DIR)/seed-logs/rig.candump
+	$(FUZZ_VENV_PY) tests/lcmtypes/write_log.py --types $(LCMTYPES_DIR)/python --out $(FUZZ_DIR)/seed-logs/samples.lcmlog
+	$(PYTHON) tests/fuzz/seeds.py --candump $(FUZZ_DIR)/seed-logs/rig.candump --lcmlog $(FUZZ_DIR)/seed-logs/samples.lcmlog \
+	  --out tests/fuzz/corpus
