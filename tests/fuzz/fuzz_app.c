@@ -3,8 +3,8 @@
  * input starts from the same snapshot in RUN. Operations (one byte each, with their fields): a raw frame
  * to the app, a well-formed LINK_COMMAND with fuzzed fields, time passing (at most RUN_BUDGET_US per
  * input), the host's pose moved or made huge, pose streaming on or off, a drive fault, EMCY or silence.
- * Invariants: no joint command that is NaN or infinite is ever turned into bus counts (ks_to_counts is
- * wrapped at link time); every frame lands in exactly one of the app's counters by its id range; the
+ * Invariants: a joint command that is NaN or infinite is never turned into bus counts (ks_to_counts is
+ * wrapped at link time: it must refuse, and the app must block that period's command); every frame lands in exactly one of the app's counters by its id range; the
  * state stays one of FW_STATUS's. */
 #include <math.h>
 #include <stddef.h>
@@ -17,12 +17,18 @@
 
 #define RUN_BUDGET_US 200000u /* simulated time per input: 20 periods of 10 ms */
 
-int32_t __real_ks_to_counts(float q, int prismatic);
-int32_t __wrap_ks_to_counts(float q, int prismatic);
-int32_t __wrap_ks_to_counts(float q, int prismatic)
+static uint32_t nonfinite_commands; /* non-finite positions the app asked to convert */
+
+int __real_ks_to_counts(float q, int prismatic, int32_t *counts);
+int __wrap_ks_to_counts(float q, int prismatic, int32_t *counts);
+int __wrap_ks_to_counts(float q, int prismatic, int32_t *counts)
 {
-    FZ_CHECK(isfinite(q));
-    return __real_ks_to_counts(q, prismatic);
+    int rc = __real_ks_to_counts(q, prismatic, counts);
+    if (!isfinite(q)) {
+        FZ_CHECK(rc != 0);
+        nonfinite_commands++;
+    }
+    return rc;
 }
 
 static loop_rig rig, snapshot;
@@ -102,7 +108,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         case 2: {
             uint32_t us = (1u + fz_u8(&in) % 100u) * 100u;
             if (ran + us > RUN_BUDGET_US) us = RUN_BUDGET_US - ran;
+            uint32_t nonfinite = nonfinite_commands, blocked = rig.app.n.commands_blocked;
             rig_run(&rig, us);
+            FZ_CHECK(nonfinite_commands == nonfinite || rig.app.n.commands_blocked > blocked);
             ran += us;
             break;
         }

@@ -29,9 +29,9 @@ FUZZ_SRC_gateway_lcm = tests/fuzz/fuzz_gateway_lcm.cpp $(GATEWAY_LIB_SRC)
 FUZZ_LDFLAGS_app := -Wl,--wrap=ks_to_counts
 FUZZ_LDFLAGS_urdf = $(shell pkg-config --libs $(URDFGEN_PKGS) 2>/dev/null)
 
-$(FUZZ_DIR)/tests/fuzz/%.o: INCLUDES += -Itests/fuzz -Itests/app -Itools/jointsim -Ihost/common -Itools/urdfgen \
+$(FUZZ_DIR)/tests/fuzz/%.o: INCLUDES += -Itests/fuzz -Itests/app -Itests/common -Itools/jointsim -Ihost/common -Itools/urdfgen \
                                         $(GATEWAY_INCLUDES) -Itests/gateway
-$(FUZZ_DIR)/tests/app/%.o: INCLUDES += -Itools/jointsim
+$(FUZZ_DIR)/tests/app/%.o: INCLUDES += -Itools/jointsim -Itests/common
 $(FUZZ_DIR)/host/common/%.o: INCLUDES += -Ihost/common
 $(FUZZ_DIR)/host/common/task_file.o: HOST_CXXFLAGS += -DKS_TASK_DIR='"$(abspath host/tasks)"'
 $(FUZZ_DIR)/host/gateway/%.o: INCLUDES += $(GATEWAY_INCLUDES)
@@ -81,7 +81,7 @@ test-fuzz: $(FUZZ_TEST_CMDS) $(call FUZZ_BIN,$(FUZZ_TEST))
 # of the real rig (docs/fuzzing.md).
 FUZZ_RIG_CANDUMP := $(BUILD)/san/tests/fuzz/rig_candump
 FUZZ_VENV_PY := $${KS_VENV:-$$HOME/.cache/kinsync/venv}/bin/python
-$(BUILD)/san/tests/fuzz/%.o: INCLUDES += -Itests/app -Itools/jointsim
+$(BUILD)/san/tests/fuzz/%.o: INCLUDES += -Itests/app -Itests/common -Itools/jointsim
 $(FUZZ_RIG_CANDUMP): $(call objs,san,tests/fuzz/rig_candump.c tests/app/rig_carry.c tests/app/loop_rig.c tools/jointsim/drive.c $(FW_SRC))
 	$(CC) -fsanitize=address,undefined -o $@ $^ -lm
 .PHONY: fuzz-seeds
