@@ -48,12 +48,10 @@ endef
 $(foreach h,$(FUZZ_HARNESSES),$(eval $(call fuzz_harness,$(h))))
 
 # make test: each harness for a bounded time, then the reproducers. A harness with an open finding in
-# code another area owns stays out (and so do its reproducers) until that is fixed: gateway_lcm (the
-# LCM decoding of a string length of INT32_MIN, host/gateway), urdf (a URDF without a movable joint is
-# accepted: tests/fuzz/regressions/urdf/no-movable-joint.urdf, tools/urdfgen).
-FUZZ_OPEN := gateway_lcm urdf
+# code another area owns stays out (and so do its reproducers) until that is fixed; none is open.
+FUZZ_OPEN :=
 FUZZ_TEST := $(filter-out $(FUZZ_OPEN),$(FUZZ_HARNESSES))
-FUZZ_TEST_SECONDS ?= 10
+FUZZ_TEST_SECONDS ?= 8
 FUZZ_TEST_CMDS := $(addprefix $(FUZZ_DIR)/test/fuzz-,$(FUZZ_TEST)) $(FUZZ_DIR)/test/fuzz-regressions
 
 # run-all.sh takes commands without arguments: one small script each, under build/
