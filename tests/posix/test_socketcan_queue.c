@@ -122,11 +122,31 @@ static void test_refused_frames_wait_within_the_period(void **state)
     rig_close(&r);
 }
 
+/* A plan made in the loop pass that also starts the next period (a late pass under load) queued its
+ * RPDOs after the last flush: the new period must give them their try before dropping anything.
+ * The rig dropped ~13 RPDOs per late plan when it did not (lcm_carry: 1326 stale frames). */
+static void test_last_plan_of_a_period_is_sent(void **state)
+{
+    (void)state;
+    static rig r;
+    rig_open(&r);
+    r.s.fd = r.taker;
+    queue_period(&r, 1);
+    ks_socketcan_new_period(&r.s);
+    assert_int_equal(r.s.tx_stale, 0);
+    assert_int_equal(r.s.tx_n, 0);
+    assert_sent(&r, SYNC, 1);
+    for (uint32_t node = 1; node <= 3; node++) assert_sent(&r, RPDO(node), 1);
+    assert_sent(&r, FW_STATUS, 1);
+    rig_close(&r);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_refused_period_frames_do_not_outlive_their_period),
         cmocka_unit_test(test_refused_frames_wait_within_the_period),
+        cmocka_unit_test(test_last_plan_of_a_period_is_sent),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

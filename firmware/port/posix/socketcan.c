@@ -115,6 +115,7 @@ unsigned ks_socketcan_flush(ks_socketcan *s)
 
 void ks_socketcan_new_period(ks_socketcan *s)
 {
+    ks_socketcan_flush(s); /* a plan at the period's very end (a late loop pass) still gets its try */
     unsigned kept = 0;
     for (unsigned i = 0; i < s->tx_n; i++) {
         if (ks_can_period_bound(s->tx[i].can_id & CAN_SFF_MASK)) s->tx_stale++;

@@ -44,9 +44,10 @@ int ks_socketcan_queue(ks_socketcan *s, const ks_can_frame *f);
  * first, for the next flush. Returns the number still queued. */
 unsigned ks_socketcan_flush(ks_socketcan *s);
 
-/* As a period starts, before its frames are queued: drops the period-bound frames (SYNC, RPDO1:
- * ks_can_period_bound) still queued, which the interface refused during the period that ended, and
- * counts them in tx_stale; the other frames stay queued, in order. */
+/* As a period starts, before its frames are queued: sends what is queued if the interface takes it,
+ * then drops the period-bound frames (SYNC, RPDO1: ks_can_period_bound) it still refuses, which
+ * belonged to the period that ended, and counts them in tx_stale; the other frames stay queued, in
+ * order. */
 void ks_socketcan_new_period(ks_socketcan *s);
 
 /* Hands out the next pending standard data frame: 1, 0 when none is pending, -1 on a read error
