@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <memory>
@@ -16,8 +17,28 @@ using nlohmann::json;
 
 namespace {
 
-// Tracks the path of the value being parsed, to name a key given twice in one object and a number
-// nlohmann refuses (overflow) while parsing.
+// A control character (U+0000..U+001F, U+007F..U+009F) in UTF-8 text: "dual_arm_13\u0000junk" is
+// dual_arm_13 to every C string, and a message printing it would be cut there.
+bool has_control(const std::string &s)
+{
+    for (size_t i = 0; i < s.size(); i++) {
+        const auto c = static_cast<unsigned char>(s[i]);
+        if (c < 0x20 || c == 0x7f || (c == 0xc2 && i + 1 < s.size() && static_cast<unsigned char>(s[i + 1]) <= 0x9f)) return true;
+    }
+    return false;
+}
+
+const char *const kNoControl = "text without control characters (U+0000..U+001F, U+007F..U+009F: remove them)";
+
+// s as a JSON string with every control and non-ASCII character escaped, for a message.
+std::string escaped(const std::string &s)
+{
+    std::string e = json(s).dump(-1, ' ', true);
+    return e.size() > 80 ? e.substr(0, 77) + "..." : e;
+}
+
+// Tracks the path of the value being parsed, to name a key given twice in one object, a string with
+// a control character and a number nlohmann refuses (overflow) while parsing.
 class PathTracker {
 public:
     explicit PathTracker(const std::string &file) : file_(file) {}
@@ -25,21 +46,19 @@ public:
     {
         using E = json::parse_event_t;
         if (ev == E::object_start || ev == E::array_start || ev == E::value) begin_child();
+        if (ev == E::value && parsed.is_string() && has_control(parsed.get_ref<const std::string &>()))
+            fail(path(false), std::string("expected ") + kNoControl + ", got " + escaped(parsed.get<std::string>()));
         if (ev == E::object_start || ev == E::array_start) stack_.push_back(Level{ev == E::array_start, -1, {}, {}});
         if (ev == E::object_end || ev == E::array_end) stack_.pop_back();
-        if (ev == E::key) {
-            Level &top = stack_.back();
-            top.key = parsed.get<std::string>();
-            if (!top.keys.insert(top.key).second)
-                throw Error(file_ + ": " + path(false) + ": key given twice; expected each key once per object");
-        }
+        if (ev == E::key) key(parsed.get<std::string>());
         return true;
     }
-    // Path of the value being read now (pending: the next element of an array, not the last one).
-    std::string path(bool pending) const
+    // Path of the value being read now (pending: the next element of an array, not the last one), or
+    // of its first `levels` levels.
+    std::string path(bool pending, size_t levels = SIZE_MAX) const
     {
         std::string p;
-        for (size_t k = 0; k < stack_.size(); k++) {
+        for (size_t k = 0; k < std::min(levels, stack_.size()); k++) {
             const Level &l = stack_[k];
             bool last = k + 1 == stack_.size();
             if (l.array) p += "[" + std::to_string(l.index + (pending && last ? 1 : 0)) + "]";
@@ -58,6 +77,17 @@ private:
     void begin_child()
     {
         if (!stack_.empty() && stack_.back().array) stack_.back().index++;
+    }
+    void key(const std::string &k)
+    {
+        Level &top = stack_.back();
+        if (has_control(k)) fail(path(false, stack_.size() - 1), std::string("expected keys of ") + kNoControl + ", got key " + escaped(k));
+        top.key = k;
+        if (!top.keys.insert(k).second) fail(path(false), "key given twice; expected each key once per object");
+    }
+    [[noreturn]] void fail(const std::string &at, const std::string &what) const
+    {
+        throw Error(file_ + ": " + (at.empty() ? "" : at + ": ") + what);
     }
     const std::string &file_;
     std::vector<Level> stack_;

@@ -34,9 +34,13 @@ def main():
         print(f"FAIL: no {BIN} (make gateway)")
         return 1
     tmp = tempfile.mkdtemp()
-    bad_mu, broken, none = (os.path.join(tmp, n) for n in ("bad_mu.json", "broken.json", "none.json"))
-    with open(TASK) as src, open(bad_mu, "w") as dst:
-        dst.write(src.read().replace('"mu": 0.02', '"mu": 2'))
+    bad_mu, broken, none, nul = (os.path.join(tmp, n) for n in ("bad_mu.json", "broken.json", "none.json", "nul.json"))
+    with open(TASK) as src:
+        text = src.read()
+    with open(bad_mu, "w") as dst:
+        dst.write(text.replace('"mu": 0.02', '"mu": 2'))
+    with open(nul, "w") as dst:  # dual_arm_13 to a C string: the message must not end at the NUL
+        dst.write(text.replace('"dual_arm_13"', '"dual_arm_13\\u0000junk"'))
     with open(broken, "w") as f:
         f.write('{"name": "x",\n')
     ok = ["--can", "vcan0", "--robot", "dual_arm_13", "--task", TASK]
@@ -59,6 +63,8 @@ def main():
         (BAD_TASK, f"{none}: cannot read", ["--can", "vcan0", "--robot", "dual_arm_13", "--task", none]),
         (BAD_TASK, f"{bad_mu}: firmware.mu: expected a gain mu in (0, 1), got 2", ["--can", "vcan0", "--robot", "dual_arm_13", "--task", bad_mu]),
         (BAD_TASK, broken, ["--can", "vcan0", "--robot", "dual_arm_13", "--task", broken]),
+        (BAD_TASK, f'{nul}: robot: expected text without control characters (U+0000..U+001F, U+007F..U+009F: remove them), '
+                   'got "dual_arm_13\\u0000junk"', ["--can", "vcan0", "--robot", "dual_arm_13", "--task", nul]),
         (BAD_TASK, "the task is for robot 'dual_arm_13', not --robot three_arm_15", ["--can", "vcan0", "--robot", "three_arm_15", "--task", TASK]),
     ]
     if kernel_has_can():

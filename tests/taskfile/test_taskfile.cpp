@@ -212,6 +212,19 @@ const Broken kBroken[] = {
      "\"markers\": []", "vision: expected at least one marker or colour blob, got none"},
     {"max speed", "\"dictionary\": \"DICT_4X4_50\",", "\"dictionary\": \"DICT_4X4_50\", \"max_speed\": -1,",
      "vision.max_speed: expected a speed > 0 (m/s), got -1"},
+    // a control character: "dual_arm_13\u0000junk" is dual_arm_13 to every C string
+    {"NUL in a string", "\"dual_arm_13\"", "\"dual_arm_13\\u0000junk\"",
+     "robot: expected text without control characters (U+0000..U+001F, U+007F..U+009F: remove them), got \"dual_arm_13\\u0000junk\""},
+    {"newline in a string", "\"name\": \"t\",", "\"name\": \"t\", \"description\": \"two\\nlines\",",
+     "description: expected text without control characters (U+0000..U+001F, U+007F..U+009F: remove them), got \"two\\nlines\""},
+    {"DEL in a string", "\"DICT_4X4_50\"", "\"DICT_4X4_50\x7f\"",
+     "vision.dictionary: expected text without control characters (U+0000..U+001F, U+007F..U+009F: remove them), got \"DICT_4X4_50\\u007f\""},
+    {"C1 control in a string", "\"subbase\"", "\"subbase\\u0085\"",
+     "firmware.method: expected text without control characters (U+0000..U+001F, U+007F..U+009F: remove them), got \"subbase\\u0085\""},
+    {"control in a key", "\"pose_rate\":", "\"pose\\u0000rate\":",
+     "expected keys of text without control characters (U+0000..U+001F, U+007F..U+009F: remove them), got key \"pose\\u0000rate\""},
+    {"control in a nested key", "\"tol\":", "\"t\\u0001ol\":",
+     "reach: expected keys of text without control characters (U+0000..U+001F, U+007F..U+009F: remove them), got key \"t\\u0001ol\""},
 };
 
 void broken_files(void **)
@@ -232,6 +245,17 @@ void broken_files(void **)
     }
     std::printf("broken files: %d of %zu give the expected message\n", n - bad, sizeof kBroken / sizeof *kBroken);
     assert_int_equal(bad, 0);
+}
+
+// Text that is not a control character is kept as it is: U+00A1 and U+00B2 start with the byte 0xc2
+// as the C1 controls U+0080..U+009F do.
+void plain_text_accepted(void **)
+{
+    std::string text = kBase;
+    const std::string name = "\"name\": \"t\",";
+    text.replace(text.find(name), name.size(), "\"name\": \"t\", \"description\": \"\u00a1carry \\u00e9 0.5 m/s\u00b2!\",");
+    ks::TaskFile t = ks::load_task_for_robot(write_file("plain", text));
+    assert_string_equal(t.description.c_str(), "\u00a1carry \u00e9 0.5 m/s\u00b2!");
 }
 
 void whole_file_errors(void **)
@@ -302,7 +326,8 @@ int main(void)
     g_dir = tmpl;
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(shipped_files_load),   cmocka_unit_test(base_file_loads),
-        cmocka_unit_test(broken_files),         cmocka_unit_test(whole_file_errors),
+        cmocka_unit_test(broken_files),         cmocka_unit_test(plain_text_accepted),
+        cmocka_unit_test(whole_file_errors),
         cmocka_unit_test(carry_equals_old_values), cmocka_unit_test(paper_starts_equal_old_values),
     };
     int rc = cmocka_run_group_tests(tests, nullptr, nullptr);

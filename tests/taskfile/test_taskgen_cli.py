@@ -56,6 +56,12 @@ def bad_task_file(tmp):
     p = run("--task", path)
     want = f"kinsync-taskgen: {path}: pose_rate: expected a pose rate in (0, 1000] (Hz), got -30\n"
     check("bad task file: exit 2 with the parser's message", p.returncode == 2 and p.stderr == want, p.stderr)
+    with open(path, "w") as f:  # dual_arm_13 to a C string, once accepted as it
+        f.write(text.replace('"pose_rate": -30', '"pose_rate": 30').replace('"dual_arm_13"', '"dual_arm_13\\u0000junk"'))
+    p = run("--task", path)
+    want = (f"kinsync-taskgen: {path}: robot: expected text without control characters (U+0000..U+001F, U+007F..U+009F: "
+            'remove them), got "dual_arm_13\\u0000junk"\n')
+    check("a NUL in the robot's name: exit 2 with the parser's message", p.returncode == 2 and p.stderr == want, p.stderr)
 
 
 def lcm_cannot_start():

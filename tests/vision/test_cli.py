@@ -87,6 +87,13 @@ def bad_tasks(tmp):
     task["vision"]["dictionary"] = "DICT_3X3_10"
     path = write(os.path.join(tmp, "dict.json"), json.dumps(task))
     expect("unknown dictionary", ["--task", path], 2, f"{path}: vision.dictionary: expected one of OpenCV's ArUco dictionaries")
+    task["vision"]["dictionary"] = "DICT_4X4_50"
+    task["robot"] = "dual_arm_13\0junk"  # dual_arm_13 to a C string, once accepted as it
+    path = write(os.path.join(tmp, "nul.json"), json.dumps(task))
+    expect("a NUL in the robot's name", ["--task", path], 2,
+           f'{path}: robot: expected text without control characters (U+0000..U+001F, U+007F..U+009F: remove them), '
+           'got "dual_arm_13\\u0000junk"')
+    task["robot"] = "dual_arm_13"
     del task["vision"]
     path = write(os.path.join(tmp, "novision.json"), json.dumps(task))
     expect("task without vision", ["--task", path], 2, f"{path}: vision: missing")
