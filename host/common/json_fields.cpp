@@ -9,13 +9,15 @@
 #include <fstream>
 #include <memory>
 #include <set>
-#include <sstream>
 
 namespace ks::jsonf {
 
 using nlohmann::json;
 
 namespace {
+
+constexpr size_t kMaxFileBytes = 1 << 20;  // a task file is a few kB
+constexpr size_t kMaxDepth = 32;           // objects and arrays in each other (a task file has 5 levels)
 
 // A control character (U+0000..U+001F, U+007F..U+009F) in UTF-8 text: "dual_arm_13\u0000junk" is
 // dual_arm_13 to every C string, and a message printing it would be cut there.
@@ -48,6 +50,8 @@ public:
         if (ev == E::object_start || ev == E::array_start || ev == E::value) begin_child();
         if (ev == E::value && parsed.is_string() && has_control(parsed.get_ref<const std::string &>()))
             fail(path(false), std::string("expected ") + kNoControl + ", got " + escaped(parsed.get<std::string>()));
+        if ((ev == E::object_start || ev == E::array_start) && stack_.size() == kMaxDepth)
+            fail(path(false), "nested deeper than " + std::to_string(kMaxDepth) + " levels (objects and arrays in each other); is it the right file?");
         if (ev == E::object_start || ev == E::array_start) stack_.push_back(Level{ev == E::array_start, -1, {}, {}});
         if (ev == E::object_end || ev == E::array_end) stack_.pop_back();
         if (ev == E::key) key(parsed.get<std::string>());
@@ -103,17 +107,38 @@ std::string plain(const json::exception &e)
 
 bool float_finite(double x) { return std::isfinite(x) && std::fabs(x) <= FLT_MAX; }
 
+// Every byte of file, at most kMaxFileBytes of them (/dev/zero would fill the memory).
+std::string read_text(const std::string &file)
+{
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw Error(file + ": cannot read: " + std::strerror(errno));
+    std::string text(kMaxFileBytes + 1, '\0');
+    errno = 0;
+    in.read(&text[0], std::streamsize(text.size()));
+    if (in.bad()) throw Error(file + ": cannot read: " + std::strerror(errno ? errno : EIO));  // a folder: EISDIR
+    text.resize(size_t(in.gcount()));
+    if (text.size() > kMaxFileBytes)
+        throw Error(file + ": larger than " + std::to_string(kMaxFileBytes) + " bytes; expected a hand-written JSON file of a few kB (is it the right file?)");
+    // nlohmann ends its input at a NUL: what followed would be ignored
+    const size_t nul = text.find('\0');
+    if (nul != std::string::npos) {
+        const size_t bol = text.rfind('\n', nul);  // npos: the first line
+        const long line = 1 + std::count(text.begin(), text.begin() + long(nul), '\n');
+        const size_t column = nul - (bol == std::string::npos ? 0 : bol + 1) + 1;
+        throw Error(file + ": not valid JSON: a NUL byte at line " + std::to_string(line) + ", column " + std::to_string(column) +
+                    "; expected text (is it the right file?)");
+    }
+    return text;
+}
+
 }  // namespace
 
 json parse_file(const std::string &file)
 {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw Error(file + ": cannot read: " + std::strerror(errno));
-    std::ostringstream text;
-    text << in.rdbuf();
+    const std::string text = read_text(file);
     auto paths = std::make_shared<PathTracker>(file);
     try {
-        return json::parse(text.str(), [paths](int, json::parse_event_t ev, json &v) { return paths->event(ev, v); });
+        return json::parse(text, [paths](int, json::parse_event_t ev, json &v) { return paths->event(ev, v); });
     } catch (const json::parse_error &e) {
         throw Error(file + ": not valid JSON: " + plain(e));
     } catch (const json::out_of_range &e) {  // "number overflow parsing '1e999'"

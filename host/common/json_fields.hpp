@@ -19,8 +19,9 @@ struct Error : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// Reads and parses a JSON file; throws Error for an unreadable file, invalid JSON (with line and
-// column) or a key given twice in one object.
+// Reads every byte of a JSON file and parses it; throws Error for an unreadable file, one over 1 MiB,
+// invalid JSON (with line and column; a NUL byte too), nesting deeper than 32 levels, a key given
+// twice in one object, or a string or key with a control character.
 nlohmann::json parse_file(const std::string &file);
 
 class Object;

@@ -258,6 +258,25 @@ void plain_text_accepted(void **)
     assert_string_equal(t.description.c_str(), "\u00a1carry \u00e9 0.5 m/s\u00b2!");
 }
 
+// Every byte of a file is read: nlohmann ends its input at a NUL, and a file may be endless.
+void whole_file_bytes(void **)
+{
+    const std::string nul = g_dir + "/nul.json";
+    std::ofstream(nul) << kBase << std::string("\0junk", 5);
+    assert_string_equal(error_of(nul).c_str(), (nul + ": not valid JSON: a NUL byte at line 23, column 2; expected text (is it the right file?)").c_str());
+    const std::string big = write_file("big", std::string(kBase) + std::string((1 << 20) - std::string(kBase).size() + 1, ' '));
+    assert_string_equal(error_of(big).c_str(),
+                        (big + ": larger than 1048576 bytes; expected a hand-written JSON file of a few kB (is it the right file?)").c_str());
+    assert_string_equal(error_of("/dev/zero").c_str(),
+                        "/dev/zero: larger than 1048576 bytes; expected a hand-written JSON file of a few kB (is it the right file?)");
+    assert_string_equal(error_of(g_dir).c_str(), (g_dir + ": cannot read: Is a directory").c_str());
+    const std::string deep = write_file("deep", "{\"name\": " + std::string(40, '[') + std::string(40, ']') + "}");
+    std::string at = "name";  // the 33rd level: the root object, then the 32nd array in the 31 around it
+    for (int i = 0; i < 31; i++) at += "[0]";
+    assert_string_equal(error_of(deep).c_str(),
+                        (deep + ": " + at + ": nested deeper than 32 levels (objects and arrays in each other); is it the right file?").c_str());
+}
+
 void whole_file_errors(void **)
 {
     std::string missing = g_dir + "/none.json";
@@ -327,7 +346,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(shipped_files_load),   cmocka_unit_test(base_file_loads),
         cmocka_unit_test(broken_files),         cmocka_unit_test(plain_text_accepted),
-        cmocka_unit_test(whole_file_errors),
+        cmocka_unit_test(whole_file_bytes),     cmocka_unit_test(whole_file_errors),
         cmocka_unit_test(carry_equals_old_values), cmocka_unit_test(paper_starts_equal_old_values),
     };
     int rc = cmocka_run_group_tests(tests, nullptr, nullptr);
