@@ -141,8 +141,8 @@ TaskFile read_task(const std::string &path, int robot_joints, int robot_ees)
         t.task.frames.push_back(read_frame(f));
     read_ees(o.req("ees"), robot_ees, t.task);
     t.start = read_start(o.req("start"), robot_joints);
-    t.task.duration = o.req("duration").number("a task duration > 0 (s)", positive);
-    t.rate_hz = o.req("pose_rate").number("a pose rate in (0, 1000] (Hz)", [](double x) { return x > 0 && x <= 1000; });
+    t.task.duration = o.req("duration").number("a task duration in (0, 1e7] (s)", [](double x) { return x > 0 && x <= 1e7; });
+    t.rate_hz = o.req("pose_rate").number("a pose rate in [0.1, 1000] (Hz)", [](double x) { return x >= kPoseRateMinHz && x <= kPoseRateMaxHz; });
     Object r = o.req("reach").object("reach-phase settings {tol, periods_max}", {"tol", "periods_max"});
     t.reach_tol = float(r.req("tol").number("a weighted error norm > 0", positive));
     t.reach_periods_max = int(r.req("periods_max").integer(1, 10000000, "a period count 1..10000000"));

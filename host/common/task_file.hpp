@@ -22,6 +22,10 @@ struct TaskFileError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// The pose rates a task's pose_rate and the tools' --rate take (Hz): at least one pose in 10 s, the
+// longest pose timeout of the gateway and the firmware (--pose-timeout 10000 ms).
+constexpr double kPoseRateMinHz = 0.1, kPoseRateMaxHz = 1000.0;
+
 // Planner settings the gateway sends to the firmware (LINK_COMMAND set mode / set parameter).
 struct FirmwareGains {
     ks_method method = KS_METHOD_SUBBASE;

@@ -43,12 +43,12 @@ void usage(std::FILE *f)
     std::exit(2);
 }
 
-// The value of a numeric option, which must lie in [lo, hi] and not be lo when open_lo.
-double number(const std::string &opt, const char *v, double lo, double hi, bool open_lo, const char *expected)
+// The value of a numeric option, which must lie in [lo, hi].
+double number(const std::string &opt, const char *v, double lo, double hi, const char *expected)
 {
     char *end = nullptr;
     double x = std::strtod(v, &end);
-    if (*v == '\0' || *end != '\0' || !std::isfinite(x) || x < lo || x > hi || (open_lo && x == lo))
+    if (*v == '\0' || *end != '\0' || !std::isfinite(x) || x < lo || x > hi)
         bad(opt + " takes " + expected + ", not '" + v + "'");
     return x;
 }
@@ -68,9 +68,9 @@ Options parse(int argc, char **argv)
         const char *v = argv[++a];
         if (opt == "--task") o.task = v;
         else if (opt == "--lcm") o.lcm_url = v;
-        else if (opt == "--rate") o.rate = number(opt, v, 0, 1000, true, "a rate in (0, 1000] Hz");
-        else if (opt == "--duration") o.duration = number(opt, v, 0, 1e7, false, "a number of seconds >= 0");
-        else o.hold = number(opt, v, 0, 1e7, false, "a number of seconds >= 0");
+        else if (opt == "--rate") o.rate = number(opt, v, ks::kPoseRateMinHz, ks::kPoseRateMaxHz, "a rate in [0.1, 1000] Hz");
+        else if (opt == "--duration") o.duration = number(opt, v, 0, 1e7, "a number of seconds in [0, 1e7]");
+        else o.hold = number(opt, v, 0, 1e7, "a number of seconds in [0, 1e7]");
     }
     if (o.task.empty()) bad("--task FILE is required");
     return o;

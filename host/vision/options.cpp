@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "task_file.hpp"
+
 #ifndef KS_VISION_DIR
 #define KS_VISION_DIR "host/vision"
 #endif
@@ -53,12 +55,19 @@ double number(const std::string &opt, const std::string &v, double lo, double hi
     return x;
 }
 
+unsigned seed(const std::string &v)
+{
+    const double x = number("--seed", v, 0, 4294967295.0, "an integer in [0, 4294967295]");
+    if (x != std::floor(x)) bad("--seed takes an integer in [0, 4294967295], not '" + v + "'");
+    return unsigned(x);
+}
+
 std::pair<double, double> dropout(const std::string &v)
 {
     const size_t c = v.find(':');
     if (c == std::string::npos) bad("--dropout takes START:LEN (seconds), not '" + v + "'");
-    const double start = number("--dropout START", v.substr(0, c), 0, 1e7, "a time >= 0 (s)");
-    const double len = number("--dropout LEN", v.substr(c + 1), 0, 1e7, "a length >= 0 (s)");
+    const double start = number("--dropout START", v.substr(0, c), 0, 1e7, "a time in [0, 1e7] s");
+    const double len = number("--dropout LEN", v.substr(c + 1), 0, 1e7, "a length in [0, 1e7] s");
     return {start, start + len};
 }
 
@@ -88,15 +97,15 @@ Options parse_options(int argc, char **argv)
         } else if (opt == "--tracking" || opt == "--smooth") {
             if (v != "on" && v != "off") bad(opt + " takes on or off, not '" + v + "'");
             (opt == "--tracking" ? o.tracking : o.smooth) = v == "on";
-        } else if (opt == "--rate") o.rate = number(opt, v, 0.1, 1000, "a rate in [0.1, 1000] Hz");
-        else if (opt == "--duration") o.duration = number(opt, v, 0, 1e7, "a number of seconds >= 0");
-        else if (opt == "--hold") o.hold = number(opt, v, 0, 1e7, "a number of seconds >= 0");
+        } else if (opt == "--rate") o.rate = number(opt, v, ks::kPoseRateMinHz, ks::kPoseRateMaxHz, "a rate in [0.1, 1000] Hz");
+        else if (opt == "--duration") o.duration = number(opt, v, 0, 1e7, "a number of seconds in [0, 1e7]");
+        else if (opt == "--hold") o.hold = number(opt, v, 0, 1e7, "a number of seconds in [0, 1e7]");
         else if (opt == "--noise") o.noise = number(opt, v, 0, 100, "a standard deviation in [0, 100] grey levels");
         else if (opt == "--blur") o.blur = number(opt, v, 0, 20, "a blur sigma in [0, 20] px");
         else if (opt == "--brightness") o.brightness = number(opt, v, 0, 0.9, "an amplitude in [0, 0.9]");
         else if (opt == "--occlusion") o.occlusion = number(opt, v, 0, 1, "a fraction in [0, 1]");
         else if (opt == "--dropout") o.dropouts.push_back(dropout(v));
-        else if (opt == "--seed") o.seed = unsigned(number(opt, v, 0, 4294967295.0, "an integer seed"));
+        else if (opt == "--seed") o.seed = seed(v);
         else if (opt == "--record") o.record = v;
         else if (opt == "--lcm") o.lcm_url = v;
         else bad("unknown option '" + opt + "'");

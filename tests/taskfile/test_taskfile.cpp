@@ -150,8 +150,8 @@ const Broken kBroken[] = {
      "reach, sim, firmware, vision"},
     {"unknown nested key", "{\"frame\": 0, \"grasp\"", "{\"frame\": 0, \"gras\"",
      "ees[0].gras: unknown key; expected one of frame, grasp"},
-    {"missing key", "\"pose_rate\": 30,", "", "pose_rate: missing; expected a pose rate in (0, 1000] (Hz)"},
-    {"wrong type", "\"duration\": 6.0", "\"duration\": \"6\"", "duration: expected a task duration > 0 (s), got \"6\""},
+    {"missing key", "\"pose_rate\": 30,", "", "pose_rate: missing; expected a pose rate in [0.1, 1000] (Hz)"},
+    {"wrong type", "\"duration\": 6.0", "\"duration\": \"6\"", "duration: expected a task duration in (0, 1e7] (s), got \"6\""},
     {"out of range", "\"mu\": 0.005", "\"mu\": 1.5", "sim.mu: expected a gain mu in (0, 1), got 1.5"},
     {"overflow", "[-0.1, -0.3, 0.001]", "[-0.1, -0.3, 1e999]",
      "ees[1].grasp.position[2]: expected a finite number, got '1e999' (beyond the double range)"},
@@ -210,6 +210,8 @@ const Broken kBroken[] = {
      "\"markers\": [{\"id\": 3, \"frame\": 1, \"size\": 0.04, \"at\": {\"position\": [0, 0, 0.01], \"rotvec\": [0.5, 0, 0]}}],\n"
      "             \"blobs\": [{\"frame\": 0, \"hsv_low\": [0, 150, 100], \"hsv_high\": [8, 255, 255], \"diameter\": 0.02, \"at\": [0.1, 0, 0]}]",
      "\"markers\": []", "vision: expected at least one marker or colour blob, got none"},
+    {"pose rate too low", "\"pose_rate\": 30", "\"pose_rate\": 1e-30", "pose_rate: expected a pose rate in [0.1, 1000] (Hz), got 1e-30"},
+    {"duration too long", "\"duration\": 6.0", "\"duration\": 1e30", "duration: expected a task duration in (0, 1e7] (s), got 1e+30"},
     {"max speed", "\"dictionary\": \"DICT_4X4_50\",", "\"dictionary\": \"DICT_4X4_50\", \"max_speed\": -1,",
      "vision.max_speed: expected a speed > 0 (m/s), got -1"},
     // a control character: "dual_arm_13\u0000junk" is dual_arm_13 to every C string

@@ -38,9 +38,13 @@ def usage_errors():
     check("--help: exit 0, usage on stdout", p.returncode == 0 and p.stdout.startswith("usage: kinsync-taskgen"))
     for args, msg in [((), "--task FILE is required"),
                       (("--task",), "--task needs a value"),
-                      (("--task", CARRY, "--rate", "0"), "--rate takes a rate in (0, 1000] Hz, not '0'"),
-                      (("--task", CARRY, "--rate", "abc"), "--rate takes a rate in (0, 1000] Hz, not 'abc'"),
-                      (("--task", CARRY, "--hold", "-1"), "--hold takes a number of seconds >= 0, not '-1'"),
+                      (("--task", CARRY, "--rate", "0"), "--rate takes a rate in [0.1, 1000] Hz, not '0'"),
+                      (("--task", CARRY, "--rate", "abc"), "--rate takes a rate in [0.1, 1000] Hz, not 'abc'"),
+                      # published ~13,600 messages a second: its period in us overflowed
+                      (("--task", CARRY, "--rate", "1e-300"), "--rate takes a rate in [0.1, 1000] Hz, not '1e-300'"),
+                      (("--task", CARRY, "--rate", "1001"), "--rate takes a rate in [0.1, 1000] Hz, not '1001'"),
+                      (("--task", CARRY, "--hold", "-1"), "--hold takes a number of seconds in [0, 1e7], not '-1'"),
+                      (("--task", CARRY, "--duration", "1e8"), "--duration takes a number of seconds in [0, 1e7], not '1e8'"),
                       (("--task", CARRY, "--bogus", "1"), "unknown option '--bogus'")]:
         p = run(*args)
         check(f"{' '.join(args) or '(no options)'}: exit 2, '{msg}'",
@@ -54,7 +58,7 @@ def bad_task_file(tmp):
     with open(path, "w") as f:
         f.write(text)
     p = run("--task", path)
-    want = f"kinsync-taskgen: {path}: pose_rate: expected a pose rate in (0, 1000] (Hz), got -30\n"
+    want = f"kinsync-taskgen: {path}: pose_rate: expected a pose rate in [0.1, 1000] (Hz), got -30\n"
     check("bad task file: exit 2 with the parser's message", p.returncode == 2 and p.stderr == want, p.stderr)
     with open(path, "w") as f:  # dual_arm_13 to a C string, once accepted as it
         f.write(text.replace('"pose_rate": -30', '"pose_rate": 30').replace('"dual_arm_13"', '"dual_arm_13\\u0000junk"'))

@@ -104,6 +104,11 @@ def bad_options():
     check("--help: exit 0, usage on stdout", p.returncode == 0 and p.stdout.startswith("usage: kinsync-vision"))
     for args, msg in ((["--detector", "edges"], "--detector takes markers or colour, not 'edges'"),
                       (["--rate", "0"], "--rate takes a rate in [0.1, 1000] Hz, not '0'"),
+                      (["--rate", "1e-300"], "--rate takes a rate in [0.1, 1000] Hz, not '1e-300'"),
+                      (["--duration", "1e8"], "--duration takes a number of seconds in [0, 1e7], not '1e8'"),
+                      (["--dropout", "1:1e8"], "--dropout LEN takes a length in [0, 1e7] s, not '1e8'"),
+                      (["--seed", "1.5"], "--seed takes an integer in [0, 4294967295], not '1.5'"),
+                      (["--seed", "4294967296"], "--seed takes an integer in [0, 4294967295], not '4294967296'"),
                       (["--occlusion", "2"], "--occlusion takes a fraction in [0, 1], not '2'"),
                       (["--dropout", "3"], "--dropout takes START:LEN (seconds), not '3'"),
                       (["--tracking", "maybe"], "--tracking takes on or off, not 'maybe'"),
