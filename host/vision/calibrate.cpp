@@ -10,7 +10,6 @@
 #include <opencv2/aruco/charuco.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -210,9 +209,11 @@ Views find_views(const BoardFinder &finder, const std::vector<fs::path> &files, 
     std::string first;
     for (const fs::path &f : files) {
         const std::string name = f.filename().string();
-        const cv::Mat grey = cv::imread(f.string(), cv::IMREAD_GRAYSCALE);
-        if (grey.empty()) {
-            std::fprintf(log, "  %s: not an image OpenCV can read; skipped\n", name.c_str());
+        cv::Mat grey;
+        try {
+            grey = read_image(f.string(), cv::IMREAD_GRAYSCALE);
+        } catch (const Error &e) {
+            std::fprintf(log, "  %s: %s; skipped\n", name.c_str(), e.what());
             continue;
         }
         if (first.empty()) {
@@ -275,7 +276,7 @@ Calibration charuco_again(const BoardFinder &finder, Views views, const Calibrat
     for (size_t i = 0; i < views.files.size(); i++) {
         std::vector<cv::Point3f> obj;
         std::vector<cv::Point2f> img;
-        finder.find(cv::imread(views.files[i].string(), cv::IMREAD_GRAYSCALE), obj, img, &first.camera);
+        finder.find(read_image(views.files[i].string(), cv::IMREAD_GRAYSCALE), obj, img, &first.camera);
         if (img.empty()) continue;  // keeps the first corners
         views.obj[i] = std::move(obj);
         views.img[i] = std::move(img);

@@ -113,11 +113,11 @@ CameraModel load_camera(const std::string &path, bool require_pose)
     return read_camera(fs, path, require_pose);
 }
 
-void check_image_size(const cv::Mat &image, const CameraModel &cam)
+void check_image_size(cv::Size image, cv::Size calibrated)
 {
-    if (image.size() != cam.size)
-        throw Error("image of " + std::to_string(image.cols) + "x" + std::to_string(image.rows) + " px, but the calibration is for " +
-                    std::to_string(cam.size.width) + "x" + std::to_string(cam.size.height) + ": calibrate at this size (docs/vision.md)");
+    if (image != calibrated)
+        throw Error("image of " + std::to_string(image.width) + "x" + std::to_string(image.height) + " px, but the calibration is for " +
+                    std::to_string(calibrated.width) + "x" + std::to_string(calibrated.height) + ": calibrate at this size (docs/vision.md)");
 }
 
 void save_camera(const std::string &path, const CameraModel &cam, const CalibrationInfo *info)

@@ -10,6 +10,10 @@
 
 namespace ks::vision {
 
+// The longest image side kinsync-vision reads, renders or takes from a calibration file (px; a
+// 16384x16384 grey image is 256 MiB).
+constexpr int kMaxImageSide = 16384;
+
 struct CameraModel {
     cv::Size size;                // image size the intrinsics are for (px)
     cv::Matx33d K;                // fx 0 cx; 0 fy cy; 0 0 1
@@ -30,8 +34,8 @@ struct CalibrationInfo {
 // must be there too.
 CameraModel load_camera(const std::string &path, bool require_pose);
 
-// Throws Error unless image has the calibration's size (a camera at another resolution).
-void check_image_size(const cv::Mat &image, const CameraModel &cam);
+// Throws Error unless an image of `image` px has the calibration's size (a camera at another resolution).
+void check_image_size(cv::Size image, cv::Size calibrated);
 
 // Writes path in the same layout (OpenCV's FileStorage YAML); throws Error if it cannot.
 void save_camera(const std::string &path, const CameraModel &cam, const CalibrationInfo *info = nullptr);

@@ -34,7 +34,7 @@ void check_frame(const Frame &frame, const CameraModel &cam)
     const cv::Mat &image = frame.image;
     if (image.channels() != 3)
         throw Error("the colour detector needs a colour (BGR) image, got " + std::to_string(image.channels()) + " channel(s)");
-    check_image_size(image, cam);
+    check_image_size(image.size(), cam.size);
     if (!frame.depth.empty() && (frame.depth.size() != image.size() || frame.depth.type() != CV_32F))
         throw Error("the depth image must be CV_32F (m) and registered to the colour image, of its size");
 }

@@ -4,6 +4,10 @@
 #include <cctype>
 #include <iterator>
 
+#include "camera_model.hpp"
+#include "image_header.hpp"
+#include "vision_error.hpp"
+
 namespace ks::vision {
 
 namespace {
@@ -29,6 +33,18 @@ std::vector<std::filesystem::path> folder_images(const std::string &dir)
         if (e.is_regular_file(ec) && is_image(e.path())) files.push_back(e.path());
     std::sort(files.begin(), files.end());
     return files;
+}
+
+cv::Mat read_image(const std::string &path, int flags, cv::Size calibrated)
+{
+    const cv::Size claimed = image_file_size(path);
+    if (!calibrated.empty()) check_image_size(claimed, calibrated);
+    if (claimed.width > kMaxImageSide || claimed.height > kMaxImageSide)
+        throw Error("image of " + std::to_string(claimed.width) + "x" + std::to_string(claimed.height) + " px: more than " +
+                    std::to_string(kMaxImageSide) + " px a side, not read");
+    cv::Mat image = cv::imread(path, flags);
+    if (image.empty()) throw Error("not an image OpenCV can read (damaged?)");
+    return image;
 }
 
 }  // namespace ks::vision

@@ -90,7 +90,7 @@ int run(const ks::vision::Options &o)
             run.dropouts = o.dropouts;
             source = synthetic_source(task, cam, run);
         } else {
-            source = open_source(o.source, o.rate);
+            source = open_source(o.source, o.rate, cam.size);
         }
     } catch (const std::exception &e) {
         return fail(1, e.what());
@@ -177,6 +177,11 @@ int run(const ks::vision::Options &o)
 
 int main(int argc, char **argv)
 {
-    if (argc > 1 && std::strcmp(argv[1], "calibrate") == 0) return ks::vision::calibrate_main(argc - 1, argv + 1);
-    return run(ks::vision::parse_options(argc, argv));
+    const bool calibrating = argc > 1 && std::strcmp(argv[1], "calibrate") == 0;
+    try {
+        if (calibrating) return ks::vision::calibrate_main(argc - 1, argv + 1);
+        return run(ks::vision::parse_options(argc, argv));
+    } catch (const cv::Exception &e) {  // an input no check foresaw: its status and OpenCV's reason, not an abort
+        return fail(calibrating ? 2 : 1, "OpenCV failed in " + e.func + ": " + e.err + " (please report it with the input)");
+    }
 }

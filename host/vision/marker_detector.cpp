@@ -180,7 +180,7 @@ bool MarkerDetector::solve(int frame, const std::vector<Found> &found, Detection
 std::vector<Detection> MarkerDetector::detect(const Frame &frame, DetectStats *stats)
 {
     const cv::Mat &image = frame.image;
-    check_image_size(image, cam_);
+    check_image_size(image.size(), cam_.size);
     cv::Mat grey = image;
     if (image.channels() == 3) cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
     const size_t n_frames = task_.task.frames.size();

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -105,17 +104,18 @@ private:
 
 class FolderSource : public Source {
 public:
-    FolderSource(std::vector<std::string> files, std::string dir, double rate_hz)
-        : files_(std::move(files)), dir_(std::move(dir)), pacer_(rate_hz > 0 ? rate_hz : 30.0)
+    FolderSource(std::vector<std::string> files, std::string dir, double rate_hz, cv::Size calibrated)
+        : files_(std::move(files)), dir_(std::move(dir)), pacer_(rate_hz > 0 ? rate_hz : 30.0), calibrated_(calibrated)
     {
     }
     bool next(Frame &out) override
     {
         if (k_ >= files_.size()) return false;
         const std::string &f = files_[k_];
-        out.image = cv::imread(f, cv::IMREAD_UNCHANGED);
-        if (out.image.empty()) {
-            why_ = f + ": not an image OpenCV can read";
+        try {
+            out.image = read_image(f, cv::IMREAD_UNCHANGED, calibrated_);
+        } catch (const Error &e) {
+            why_ = f + ": " + e.what();
             return false;
         }
         if (out.image.depth() != CV_8U) out.image.convertTo(out.image, CV_8U, out.image.depth() == CV_16U ? 1.0 / 256 : 1.0);
@@ -131,6 +131,7 @@ private:
     std::vector<std::string> files_;
     std::string dir_, why_;
     Pacer pacer_;
+    cv::Size calibrated_;
     size_t k_ = 0;
 };
 
@@ -151,7 +152,7 @@ std::unique_ptr<Source> synthetic_source(const TaskFile &task, const CameraModel
     return std::make_unique<SyntheticSource>(task, cam, run);
 }
 
-std::unique_ptr<Source> open_source(const std::string &spec, double rate_hz)
+std::unique_ptr<Source> open_source(const std::string &spec, double rate_hz, cv::Size calibrated)
 {
     namespace fs = std::filesystem;
     if (spec.rfind("camera:", 0) == 0) {
@@ -166,7 +167,7 @@ std::unique_ptr<Source> open_source(const std::string &spec, double rate_hz)
         std::vector<std::string> files;
         for (const fs::path &f : folder_images(spec)) files.push_back(f.string());
         if (files.empty()) throw Error("--source " + spec + ": no images in this folder (" + kImageKinds + ")");
-        return std::make_unique<FolderSource>(std::move(files), spec, rate_hz);
+        return std::make_unique<FolderSource>(std::move(files), spec, rate_hz, calibrated);
     }
     if (!fs::exists(spec, ec))
         throw Error("--source " + spec + ": no such file or folder (expected synthetic, camera:N, /dev/videoN, a video file or a folder of images)");

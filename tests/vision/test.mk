@@ -1,10 +1,11 @@
-# tests/vision: kinsync-vision (CMocka, ASan + UBSan): the calibration file, the synthetic camera's
+# tests/vision: kinsync-vision (CMocka, ASan + UBSan): the calibration file, image headers read
+# before decoding, the synthetic camera's
 # real-time pacing, the synthetic camera and
 # the marker detector's accuracy on a fixed sequence against the true poses, the pose gate, the
 # colour detector, calibration from rendered boards; and the command line's bad-input cases and a
 # run on LCM (test_cli.py, on the rel binary).
 VISION_TEST_DIR := $(BUILD)/san/tests/vision
-VISION_TESTS := test_camera test_source test_accuracy test_pose_gate test_pose_filter test_calibrate test_colour
+VISION_TESTS := test_camera test_images test_source test_accuracy test_pose_gate test_pose_filter test_calibrate test_colour
 VISION_TEST_BINS := $(addprefix $(VISION_TEST_DIR)/,$(VISION_TESTS))
 
 $(VISION_TEST_DIR)/%.o: INCLUDES += $(VISION_INCLUDES) -Itests/vision

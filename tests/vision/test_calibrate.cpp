@@ -23,6 +23,7 @@
 
 #include "calibrate.hpp"
 #include "camera_model.hpp"
+#include "vision_fixture.hpp"
 
 extern "C" {
 #include <cmocka.h>
@@ -276,7 +277,7 @@ void charuco(void **)
     std::fputs(r.out.c_str(), stdout);
     assert_int_equal(r.status, 0);
     assert_true(has(r.out, "  blank.png: not found: no DICT_4X4_50 markers (the right DICT? the board in the image, sharp?)\n"));
-    assert_true(has(r.out, "  broken.png: not an image OpenCV can read; skipped\n"));
+    assert_true(has(r.out, "  broken.png: not a PNG, JPEG, BMP or TIFF image (by its first bytes, whatever its name); skipped\n"));
     assert_true(has(r.out, "  view_00.png: found 48 corners from 31 markers\n"));
     assert_true(has(r.out, "12 of 14 images used; RMS reprojection error"));
     assert_true(has(r.out, "kinsync-vision calibrate: wrote " + path + ", with camera_pose\n"));
@@ -368,6 +369,14 @@ void bad_input(void **)
     expect({"--board", kChessSpec, "--images", empty, "--out", out}, 2, no_images, false);
     expect({"--board", kChessSpec, "--images", g_dir + "/none", "--out", out}, 2,
            "--images " + g_dir + "/none: no such folder; give the folder of the board's images", false);
+
+    // a file of 57 bytes claiming 100000x100000 px: skipped unread (cv::imread's exception aborted calibrate)
+    const std::string hostile = folder("hostile", {0, 1, 2, 3, 4});
+    vt::write_bytes(hostile + "/huge.png", vt::small_png(100000, 100000));
+    const Run huge = run_cli({"--board", kChessSpec, "--images", hostile, "--out", g_dir + "/hostile.yaml"});
+    assert_int_equal(huge.status, 0);
+    assert_true(has(huge.out, "\n  huge.png: image of 100000x100000 px: more than 16384 px a side, not read; skipped\n"));
+    assert_true(has(huge.out, "kinsync-vision calibrate: 5 of 6 images used"));
 
     const std::string mixed = folder("mixed", {0, 1, 2, 3, 4, 5});
     cv::Mat small;

@@ -9,10 +9,12 @@ import json
 import os
 import shutil
 import signal
+import struct
 import subprocess
 import sys
 import tempfile
 import time
+import zlib
 
 
 BUILD = os.environ.get("BUILD", "build")
@@ -37,9 +39,10 @@ def run(*args, env=None, timeout=60):
 
 def expect(what, args, status, message, env=None):
     p = run(*args, env=env)
-    # our line, not the first: OpenCV's video back ends may log their own lines before it
+    # our last line, not the last: OpenCV's video back ends may log their own lines; a source that
+    # fails on its first frame does so after the line that starts the run
     ours = [l for l in p.stderr.splitlines() if l.startswith("kinsync-vision: ")]
-    check(f"{what}: exit {status}, '{message}'", p.returncode == status and bool(ours) and message in ours[0],
+    check(f"{what}: exit {status}, '{message}'", p.returncode == status and bool(ours) and message in ours[-1],
           f"exit {p.returncode}, stderr {p.stderr[-400:]!r}")
 
 
@@ -61,6 +64,15 @@ def bad_sources(tmp):
     empty = os.path.join(tmp, "empty")
     os.mkdir(empty)
     expect("folder without images", ["--source", empty, "--calibration", CAMERA], 1, f"--source {empty}: no images in this folder")
+    # a PNG of 57 bytes claiming 100000x100000 px: cv::imread threw outside any try and the process aborted
+    huge = os.path.join(tmp, "huge")
+    os.mkdir(huge)
+    with open(os.path.join(huge, "a.png"), "wb") as f:
+        f.write(b"\x89PNG\r\n\x1a\n" + b"".join(struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+                                             for kind, data in ((b"IHDR", struct.pack(">IIBBBBB", 100000, 100000, 8, 0, 0, 0, 0)),
+                                                                (b"IDAT", zlib.compress(b"\0")), (b"IEND", b""))))
+    expect("an image claiming 100000x100000 px", ["--source", huge, "--calibration", CAMERA], 1,
+           f"{huge}/a.png: image of 100000x100000 px, but the calibration is for 640x480: calibrate at this size")
     expect("a real source without a calibration", ["--source", "camera:0"], 2, "--source camera:0 needs --calibration FILE")
 
 
