@@ -12,6 +12,7 @@
 #include "annotate.hpp"
 #include "calibrate.hpp"
 #include "colour_detector.hpp"
+#include "display.hpp"
 #include "marker_detector.hpp"
 #include "mcast_route.hpp"
 #include "mono_clock.hpp"
@@ -79,7 +80,8 @@ int run(const ks::vision::Options &o)
     } catch (const std::exception &e) {  // TaskFileError, Error
         return fail(2, e.what());
     }
-    if (o.show && !std::getenv("DISPLAY")) return fail(2, "--show needs a display ($DISPLAY is not set): --record FILE keeps the annotated frames");
+    const std::string no_display = o.show ? display_problem() : "";
+    if (!no_display.empty()) return fail(2, "--show needs a display (" + no_display + "): --record FILE keeps the annotated frames");
     std::unique_ptr<Source> source;
     try {
         if (o.source == "synthetic") {

@@ -1,6 +1,7 @@
 # host/vision: kinsync-vision, object poses from a camera on LCM OBJECT_POSES (docs/vision.md).
-# VISION_CORE_SRC is everything but main (tests/vision and the vision bench link it).
-VISION_CORE_SRC := $(filter-out host/vision/main.cpp,$(wildcard host/vision/*.cpp)) host/taskgen/poses.cpp host/common/mono_clock.cpp
+# VISION_CORE_SRC is everything but main and its --show check (tests/vision and the vision bench link it).
+VISION_MAIN_SRC := host/vision/main.cpp host/vision/display.cpp
+VISION_CORE_SRC := $(filter-out $(VISION_MAIN_SRC),$(wildcard host/vision/*.cpp)) host/taskgen/poses.cpp host/common/mono_clock.cpp
 VISION_LIB_SRC = $(VISION_CORE_SRC) $(TASK_SRC) $(CORE_SRC) $(ROBOT_C)
 VISION := $(BUILD)/rel/host/vision/kinsync-vision
 # OpenCV (Debian's, with contrib for ArUco) and the LCM types as system headers: -Werror is for our code
@@ -9,9 +10,9 @@ OPENCV_LIBS := -lopencv_aruco -lopencv_calib3d -lopencv_highgui -lopencv_videoio
 VISION_INCLUDES := -Ihost/vision -Ihost/common -Ihost/taskgen -Ihost/gateway -isystem $(LCMTYPES_DIR)/cpp $(OPENCV_CFLAGS)
 
 $(BUILD)/rel/host/vision/%.o $(BUILD)/san/host/vision/%.o: INCLUDES += $(VISION_INCLUDES)
-$(call objs,rel,$(VISION_CORE_SRC) host/vision/main.cpp) $(call objs,san,$(VISION_CORE_SRC)): | $(LCMTYPES_CPP)
-$(VISION): $(call objs,rel,host/vision/main.cpp host/gateway/mcast_route.cpp $(VISION_LIB_SRC))
-	$(CXX) -o $@ $^ $(OPENCV_LIBS) $(LCM_LIBS) -lm
+$(call objs,rel,$(VISION_CORE_SRC) $(VISION_MAIN_SRC)) $(call objs,san,$(VISION_CORE_SRC)): | $(LCMTYPES_CPP)
+$(VISION): $(call objs,rel,$(VISION_MAIN_SRC) host/gateway/mcast_route.cpp $(VISION_LIB_SRC))
+	$(CXX) -o $@ $^ $(OPENCV_LIBS) $(LCM_LIBS) -lxcb -lm
 
 ALL_TARGETS += $(VISION)
 .PHONY: vision

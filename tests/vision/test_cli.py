@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """kinsync-vision's command line: each bad-input case of docs/vision.md gives its message and exit
 status (a camera or file that cannot be opened, a calibration file with a missing or wrong field,
-a task naming an unknown marker or dictionary, bad options, --show without a display); and, where
+a task naming an unknown marker or dictionary, bad options, --show without a usable display, also
+on a virtual X server where Xvfb is installed); and, where
 lo has its multicast route, a synthetic run recorded by lcm-logger on a private port: messages at
 the frame rate, source vision, poses at the task file's start pose (the hold), and a camera
 drop-out that publishes nothing for its length."""
@@ -130,6 +131,40 @@ def bad_options():
         expect(" ".join(args), args, 2, "kinsync-vision: " + msg)
     env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
     expect("--show without a display", ["--show"], 2, "--show needs a display ($DISPLAY is not set)", env=env)
+    # an unusable $DISPLAY: Qt aborted the process instead of this exit 2
+    n = next(n for n in range(54321, 60000) if not os.path.exists(f"/tmp/.X11-unix/X{n}") and not os.path.exists(f"/tmp/.X{n}-lock"))
+    expect("--show on a display without a server", ["--show"], 2,
+           f"--show needs a display ($DISPLAY ':{n}': no X server to connect to there, or this user may not)", env={**env, "DISPLAY": f":{n}"})
+    expect("--show on a display name that is none", ["--show"], 2, "--show needs a display ($DISPLAY 'nowhere' is not a display name like :0)",
+           env={**env, "DISPLAY": "nowhere"})
+
+
+def show_on_xvfb():
+    """--show on a virtual X server: a screen it lacks is refused (exit 2), its screen 0 passes the check
+    (LCM, which comes next, is made to fail: exit 1 says the display was fine)."""
+    if not shutil.which("Xvfb"):
+        print("skip --show on Xvfb: no Xvfb")
+        return
+    r, w = os.pipe()
+    xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(w), "-nolisten", "tcp", "-screen", "0", "640x480x24"], pass_fds=(w,),
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.close(w)
+    with os.fdopen(r) as f:
+        display = ":" + f.readline().strip()
+    try:
+        check(f"Xvfb started ({display})", display != ":")
+        env = {**os.environ, "DISPLAY": display + ".7"}
+        expect("--show on a screen the X server lacks", ["--show"], 2,
+               f"--show needs a display ($DISPLAY '{display}.7': that X server has no such screen)", env=env)
+        env["DISPLAY"] = display
+        expect("--show on Xvfb's screen: past the display check", ["--show", "--lcm", "nosuchprovider://"], 1,
+               "LCM cannot start on 'nosuchprovider://'", env=env)
+        if lo_has_route():
+            p = run("--show", "--duration", "1", "--lcm", f"udpm://239.255.76.67:{7300 + os.getpid() % 200}?ttl=0", env=env)
+            check("--show on Xvfb: its window for 1 s, exit 0", p.returncode == 0 and "stopping after" in p.stderr, p.stderr[-300:])
+    finally:
+        xvfb.terminate()
+        xvfb.wait(timeout=10)
 
 
 def recorded_run(tmp):
@@ -171,6 +206,7 @@ def main():
         bad_calibration(tmp)
         bad_tasks(tmp)
         bad_options()
+        show_on_xvfb()
         if lo_has_route() and shutil.which("lcm-logger"):
             recorded_run(tmp)
         else:
