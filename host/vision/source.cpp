@@ -3,17 +3,22 @@
 #include "source.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "image_files.hpp"
 #include "mono_clock.hpp"
+#include "task_file.hpp"
 #include "vision_error.hpp"
 
 namespace ks::vision {
 
 namespace {
+
+constexpr int kMaxCameraIndex = 255;  // V4L2's /dev/video0 .. /dev/video255
 
 class SyntheticSource : public Source {
 public:
@@ -73,21 +78,21 @@ private:
     int64_t period_us_, next_ = 0;
 };
 
+// A camera (live: frames stamped on arrival) or a video file (replayed at replay_hz).
 class CaptureSource : public Source {
 public:
-    CaptureSource(cv::VideoCapture cap, std::string name, bool live, double rate_hz)
-        : cap_(std::move(cap)), name_(std::move(name)), live_(live),
-          pacer_(rate_hz > 0 ? rate_hz : (cap_.get(cv::CAP_PROP_FPS) > 0 ? cap_.get(cv::CAP_PROP_FPS) : 30.0))
+    CaptureSource(cv::VideoCapture cap, std::string name, std::optional<double> replay_hz) : cap_(std::move(cap)), name_(std::move(name))
     {
+        if (replay_hz) pacer_.emplace(*replay_hz);
     }
     bool next(Frame &out) override
     {
-        const int64_t stamp = live_ ? 0 : pacer_.wait();
+        const int64_t stamp = pacer_ ? pacer_->wait() : 0;
         if (!cap_.read(out.image) || out.image.empty()) {
-            why_ = live_ ? name_ + ": the camera stopped delivering frames (unplugged?)" : "";
+            why_ = pacer_ ? "" : name_ + ": the camera stopped delivering frames (unplugged?)";
             return false;
         }
-        out.stamp_us = live_ ? mono_us() : stamp;
+        out.stamp_us = pacer_ ? stamp : mono_us();
         out.index = k_++;
         return true;
     }
@@ -97,8 +102,7 @@ public:
 private:
     cv::VideoCapture cap_;
     std::string name_, why_;
-    bool live_;
-    Pacer pacer_;
+    std::optional<Pacer> pacer_;
     int64_t k_ = 0;
 };
 
@@ -142,7 +146,27 @@ std::unique_ptr<Source> open_camera(const std::string &spec, int index, const st
     if (!ok || !cap.isOpened())
         throw Error("--source " + spec + ": cannot open the V4L2 camera (" + (device.empty() ? "/dev/video" + std::to_string(index) : device) +
                     "): is it plugged in (ls /dev/video*), in use by another program, or readable by this user (group video)?");
-    return std::make_unique<CaptureSource>(std::move(cap), spec, true, 0.0);
+    return std::make_unique<CaptureSource>(std::move(cap), spec, std::nullopt);
+}
+
+// A video file, checked by what its header says before a frame is read: its frame size, and its
+// own rate when there is no --rate (a rate of 0.01 Hz would replay a frame each 100 s).
+std::unique_ptr<Source> open_video(const std::string &spec, double rate_hz, cv::Size calibrated)
+{
+    cv::VideoCapture cap;
+    if (!cap.open(spec) || !cap.isOpened()) throw Error("--source " + spec + ": not a video OpenCV can decode (is it a video file?)");
+    try {
+        check_image_size(cv::Size(int(cap.get(cv::CAP_PROP_FRAME_WIDTH)), int(cap.get(cv::CAP_PROP_FRAME_HEIGHT))), calibrated);
+    } catch (const Error &e) {
+        throw Error("--source " + spec + ": " + e.what());
+    }
+    const double own = cap.get(cv::CAP_PROP_FPS);
+    if (rate_hz <= 0 && own > 0 && !(own >= kPoseRateMinHz && own <= kPoseRateMaxHz)) {
+        char why[160];
+        std::snprintf(why, sizeof why, "the video's own rate is %g frames per second, outside [0.1, 1000]: replay it with --rate HZ", own);
+        throw Error("--source " + spec + ": " + why);
+    }
+    return std::make_unique<CaptureSource>(std::move(cap), spec, rate_hz > 0 ? rate_hz : own > 0 ? own : 30.0);
 }
 
 }  // namespace
@@ -157,8 +181,10 @@ std::unique_ptr<Source> open_source(const std::string &spec, double rate_hz, cv:
     namespace fs = std::filesystem;
     if (spec.rfind("camera:", 0) == 0) {
         const std::string n = spec.substr(7);
-        if (n.empty() || !std::all_of(n.begin(), n.end(), ::isdigit))
-            throw Error("--source " + spec + ": expected camera:N with N the camera's index (0 for /dev/video0)");
+        const bool digits = !n.empty() && n.size() <= 3 && std::all_of(n.begin(), n.end(), ::isdigit);
+        if (!digits || std::stoi(n) > kMaxCameraIndex)
+            throw Error("--source " + spec + ": expected camera:N with N the camera's index, 0 to " + std::to_string(kMaxCameraIndex) +
+                        " (0 for /dev/video0)");
         return open_camera(spec, std::stoi(n), "");
     }
     if (spec.rfind("/dev/", 0) == 0) return open_camera(spec, 0, spec);
@@ -171,9 +197,7 @@ std::unique_ptr<Source> open_source(const std::string &spec, double rate_hz, cv:
     }
     if (!fs::exists(spec, ec))
         throw Error("--source " + spec + ": no such file or folder (expected synthetic, camera:N, /dev/videoN, a video file or a folder of images)");
-    cv::VideoCapture cap;
-    if (!cap.open(spec) || !cap.isOpened()) throw Error("--source " + spec + ": not a video OpenCV can decode (is it a video file?)");
-    return std::make_unique<CaptureSource>(std::move(cap), spec, false, rate_hz);
+    return open_video(spec, rate_hz, calibrated);
 }
 
 }  // namespace ks::vision

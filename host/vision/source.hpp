@@ -38,7 +38,9 @@ std::unique_ptr<Source> synthetic_source(const TaskFile &task, const CameraModel
 // "camera:N" or /dev/videoN (V4L2), a folder of images (.png .jpg .jpeg .bmp .tif .tiff, in name
 // order) or a video file; rate_hz > 0 paces a file or folder at that rate (else its own rate, or
 // 30 Hz for a folder). Throws Error naming the source and the likely fix if it cannot be opened.
-// A folder's image of another size than `calibrated` ends the run before it is decoded (why()).
+// A video of another size than `calibrated`, or (without rate_hz) whose own rate is outside
+// [0.1, 1000] Hz, is refused when opened; a folder's image of another size ends the run before it
+// is decoded (why()).
 std::unique_ptr<Source> open_source(const std::string &spec, double rate_hz, cv::Size calibrated);
 
 }  // namespace ks::vision

@@ -58,6 +58,9 @@ def bad_sources(tmp):
            "kinsync-vision: --source /dev/video99: cannot open the V4L2 camera (/dev/video99)")
     expect("camera index not a number", ["--source", "camera:x", "--calibration", CAMERA], 1,
            "--source camera:x: expected camera:N")
+    # said only "stoi"
+    expect("camera index beyond V4L2's", ["--source", "camera:99999999999999999999", "--calibration", CAMERA], 1,
+           "--source camera:99999999999999999999: expected camera:N with N the camera's index, 0 to 255 (0 for /dev/video0)")
     expect("not a video", ["--source", write(os.path.join(tmp, "notes.mp4"), "not a video\n"), "--calibration", CAMERA], 1,
            f"--source {tmp}/notes.mp4: not a video OpenCV can decode")
     expect("no such file", ["--source", os.path.join(tmp, "none.mp4"), "--calibration", CAMERA], 1,

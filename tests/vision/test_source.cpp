@@ -1,10 +1,14 @@
 /* The synthetic camera's real-time pacing (host/vision/source.cpp): frames at their capture times
  * k / rate; a consumer slower than the rate gets the newest frame taken, the ones it missed
- * counted as skipped (late), drop-outs not counted. */
+ * counted as skipped (late), drop-outs not counted. A video file checked when opened: its frame
+ * size against the calibration's, its own rate when there is no --rate. */
 #include <unistd.h>
+
+#include <opencv2/videoio.hpp>
 
 #include "mono_clock.hpp"
 #include "source.hpp"
+#include "vision_error.hpp"
 #include "vision_fixture.hpp"
 
 #include <csetjmp>
@@ -88,6 +92,48 @@ void dropouts_not_skipped(void **)
     assert_int_equal(src->skipped(), f.index - 1 - 4);  // 1 .. index-1 without the drop-out's 4
 }
 
+// An MJPG video of 3 frames of `size` at `fps` frames per second (what its header says).
+std::string video(const std::string &name, cv::Size size, double fps)
+{
+    const std::string path = "/tmp/kinsync-source-" + std::to_string(getpid()) + "-" + name;
+    cv::VideoWriter w(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, size);
+    assert_true(w.isOpened());
+    for (int k = 0; k < 3; k++) w.write(cv::Mat(size, CV_8UC3, cv::Scalar(40 * k, 90, 200)));
+    return path;
+}
+
+std::string open_error(const std::string &path, double rate_hz, cv::Size calibrated)
+{
+    try {
+        open_source(path, rate_hz, calibrated);
+    } catch (const Error &e) {
+        return e.what();
+    }
+    return "";
+}
+
+void video_checked_when_opened(void **)
+{
+    const cv::Size size(64, 48);
+    const std::string small = video("small.avi", size, 30);
+    assert_string_equal(open_error(small, 0, cv::Size(640, 480)).c_str(),
+                        ("--source " + small + ": image of 64x48 px, but the calibration is for 640x480: calibrate at this size (docs/vision.md)").c_str());
+    // its own rate of 0.05 Hz would replay a frame each 20 s
+    const std::string slow = video("slow.avi", size, 0.05);
+    assert_string_equal(open_error(slow, 0, size).c_str(),
+                        ("--source " + slow + ": the video's own rate is 0.05 frames per second, outside [0.1, 1000]: replay it with --rate HZ").c_str());
+    auto src = open_source(slow, 20, size);
+    Frame f;
+    for (int k = 0; k < 3; k++) {
+        assert_true(src->next(f));
+        assert_true(f.image.size() == size);
+    }
+    assert_false(src->next(f));
+    assert_string_equal(src->why().c_str(), "");  // the end of the file, not a failure
+    std::remove(small.c_str());
+    std::remove(slow.c_str());
+}
+
 }  // namespace
 
 int main()
@@ -96,6 +142,7 @@ int main()
         cmocka_unit_test(every_frame_when_prompt),
         cmocka_unit_test(newest_frame_when_late),
         cmocka_unit_test(dropouts_not_skipped),
+        cmocka_unit_test(video_checked_when_opened),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
