@@ -2,7 +2,9 @@
 #include "camera_model.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <ctime>
+#include <filesystem>
 #include <opencv2/core/eigen.hpp>
 
 #include "task_motion.hpp"
@@ -13,6 +15,8 @@ namespace ks::vision {
 namespace {
 
 const char *const kFix = " (docs/vision.md: calibrate with kinsync-vision calibrate)";
+constexpr uintmax_t kMaxFileBytes = 1 << 20;  // a calibration file is about 1 kB
+constexpr int kMaxMatrixCount = 14;           // rows or columns: 14 distortion coefficients at most
 
 [[noreturn]] void fail(const std::string &path, const std::string &field, const std::string &what)
 {
@@ -23,22 +27,36 @@ int read_int(const cv::FileNode &root, const std::string &path, const char *key)
 {
     cv::FileNode n = root[key];
     if (n.empty()) fail(path, key, std::string("missing; expected the image size in pixels") + kFix);
-    if (!n.isInt() || int(n) <= 0) fail(path, key, "expected a positive integer (pixels)");
+    if (!n.isInt() || int(n) <= 0 || int(n) > kMaxImageSide)
+        fail(path, key, "expected a positive integer up to " + std::to_string(kMaxImageSide) + " (pixels)");
     return int(n);
 }
 
-// An opencv-matrix node of rows x cols doubles (cols < 0: a row or column of any of the counts).
+// An opencv-matrix node of real numbers, its layout checked before OpenCV reads it: with dt u it
+// read 600 as 255, and it allocates rows x cols before it counts the data (cols: three, 48 GB).
 cv::Mat read_matrix(const cv::FileNode &root, const std::string &path, const char *key, const char *what)
 {
     cv::FileNode n = root[key];
     if (n.empty()) fail(path, key, std::string("missing; expected ") + what + kFix);
-    cv::Mat m;
-    try {
-        n >> m;
-    } catch (const cv::Exception &) {
-        m.release();
+    if (!n.isMap()) fail(path, key, std::string("expected ") + what + " as an opencv-matrix (rows, cols, dt, data)");
+    const std::string field = key;
+    for (const char *count : {"rows", "cols"}) {
+        const cv::FileNode c = n[count];
+        if (!c.isInt() || int(c) < 1 || int(c) > kMaxMatrixCount)
+            fail(path, field + "." + count, "expected a count from 1 to " + std::to_string(kMaxMatrixCount));
     }
-    if (m.empty()) fail(path, key, std::string("expected ") + what + " as an opencv-matrix (rows, cols, dt, data)");
+    const cv::FileNode dt = n["dt"];
+    if (!dt.isString() || (dt.string() != "d" && dt.string() != "f"))
+        fail(path, field + ".dt", "expected d or f (the data as doubles or floats), got " +
+                                        (dt.isString() ? "'" + dt.string() + "'" : dt.empty() ? "none" : "no letter"));
+    const cv::FileNode data = n["data"];
+    const size_t values = size_t(int(n["rows"]) * int(n["cols"]));
+    if (!data.isSeq() || data.size() != values)
+        fail(path, field + ".data", "expected rows x cols = " + std::to_string(values) + " numbers [a, b, ...]");
+    for (size_t i = 0; i < values; i++)
+        if (!data[int(i)].isReal() && !data[int(i)].isInt()) fail(path, field + ".data[" + std::to_string(i) + "]", "expected a number");
+    cv::Mat m;
+    n >> m;
     m.convertTo(m, CV_64F);
     if (!cv::checkRange(m)) fail(path, key, "has a value that is not a finite number");
     return m;
@@ -103,6 +121,10 @@ CameraModel read_camera(const cv::FileStorage &fs, const std::string &path, bool
 
 CameraModel load_camera(const std::string &path, bool require_pose)
 {
+    std::error_code ec;
+    const uintmax_t bytes = std::filesystem::file_size(path, ec);  // fails for what is not a regular file: OpenCV says why
+    if (!ec && bytes > kMaxFileBytes)
+        throw Error(path + ": larger than " + std::to_string(kMaxFileBytes) + " bytes; expected a calibration file of about 1 kB (is it the right file?)");
     cv::FileStorage fs;
     try {
         if (!fs.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML))

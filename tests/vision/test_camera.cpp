@@ -127,7 +127,17 @@ void broken_files(void **)
         {"no_matrix", "camera_matrix", "", "camera_matrix: missing; expected a 3x3 camera matrix [fx 0 cx; 0 fy cy; 0 0 1]"
                                            " (docs/vision.md: calibrate with kinsync-vision calibrate)"},
         {"no_width", "image_width", "", "image_width: missing; expected the image size in pixels (docs/vision.md: calibrate with kinsync-vision calibrate)"},
-        {"width_type", "image_width", "image_width: wide", "image_width: expected a positive integer (pixels)"},
+        {"width_type", "image_width", "image_width: wide", "image_width: expected a positive integer up to 16384 (pixels)"},
+        // the synthetic camera would render 100000 px wide: cv::remap's assertion aborted the run
+        {"width_huge", "image_width", "image_width: 100000", "image_width: expected a positive integer up to 16384 (pixels)"},
+        // dt u read fx 910.5 as 255 and passed
+        {"dt_uchar", "dt", "   dt: u", "camera_matrix.dt: expected d or f (the data as doubles or floats), got 'u'"},
+        {"dt_channels", "dt", "   dt: \"2d\"", "camera_matrix.dt: expected d or f (the data as doubles or floats), got '2d'"},
+        {"dt_missing", "dt", "", "camera_matrix.dt: expected d or f (the data as doubles or floats), got none"},
+        {"rows_huge", "rows", "   rows: 100000", "camera_matrix.rows: expected a count from 1 to 14"},
+        {"cols_type", "cols", "   cols: three", "camera_matrix.cols: expected a count from 1 to 14"},
+        {"data_short", "data", "   data: [ 910.5, 0., 641.2 ]", "camera_matrix.data: expected rows x cols = 9 numbers [a, b, ...]"},
+        {"data_text", "data", "   data: [ 910.5, 0., 641.2, 0., 909.8, 362.7, 0., 0., one ]", "camera_matrix.data[8]: expected a number"},
         {"no_dist", "distortion_coefficients", "", "distortion_coefficients: missing; expected 4, 5, 8, 12 or 14 distortion coefficients "
                                                    "(k1 k2 p1 p2 [k3 [k4 k5 k6 [s1..s4 [tx ty]]]]) (docs/vision.md: calibrate with kinsync-vision calibrate)"},
         {"matrix_plain", "camera_matrix", "camera_matrix: [1, 2, 3]",
@@ -165,6 +175,9 @@ void broken_files(void **)
     bad += error_of(f0) != f0 + ": camera_matrix: has a value that is not a finite number";
     const std::string none = g_dir + "/none.yaml";
     bad += error_of(none) != none + ": cannot open the camera calibration file (is the path right?)";
+    const std::string big = g_dir + "/big.yaml";
+    std::ofstream(big) << "%YAML:1.0\n---\n#" << std::string(1 << 20, 'x') << "\n";
+    bad += error_of(big) != big + ": larger than 1048576 bytes; expected a calibration file of about 1 kB (is it the right file?)";
     const std::string junk = g_dir + "/junk.yaml";
     std::ofstream(junk) << "%YAML:1.0\n---\ncamera_matrix: [ 1, 2\n";
     bad += error_of(junk).rfind(junk + ": not a calibration file OpenCV can read (", 0) != 0;

@@ -90,6 +90,9 @@ def bad_calibration(tmp):
     expect("calibration without camera_matrix", ["--calibration", no_k], 2, f"{no_k}: camera_matrix: missing")
     f0 = write(os.path.join(tmp, "f0.yaml"), text.replace("data: [ 600., 0., 319.5,", "data: [ 0., 0., 319.5,"))
     expect("calibration with fx 0", ["--calibration", f0], 2, f"{f0}: camera_matrix: focal lengths fx, fy must be > 0")
+    # read fx 600 as 255 (uchar) and passed
+    dt_u = write(os.path.join(tmp, "dt_u.yaml"), text.replace("dt: d", "dt: u"))
+    expect("calibration with dt: u", ["--calibration", dt_u], 2, f"{dt_u}: camera_matrix.dt: expected d or f (the data as doubles or floats), got 'u'")
     expect("no calibration file", ["--calibration", os.path.join(tmp, "none.yaml")], 2, "cannot open the camera calibration file")
 
 
