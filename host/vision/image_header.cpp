@@ -29,13 +29,15 @@ public:
         in_.read(b, sizeof b);
         head_.assign(b, size_t(in_.gcount()));
         in_.clear();
+        at_ = head_.size();
     }
     bool starts_with(std::string_view magic) const { return head_.compare(0, magic.size(), magic) == 0; }
     uint32_t u(uint64_t offset, int n)
     {
         unsigned char b[4];
-        in_.seekg(std::streamoff(offset));
+        if (offset != at_) in_.seekg(std::streamoff(offset));  // a seek empties the stream's buffer: 2 us a byte
         if (!in_.read(reinterpret_cast<char *>(b), n)) throw Error(kDamaged);
+        at_ = offset + uint64_t(n);
         uint32_t v = 0;
         for (int i = 0; i < n; i++) v |= uint32_t(b[i]) << (8 * (big_endian ? n - 1 - i : i));
         return v;
@@ -45,6 +47,7 @@ public:
 private:
     std::ifstream in_;
     std::string head_;
+    uint64_t at_ = 0;  // where the stream is
 };
 
 cv::Size size_of(uint32_t width, uint32_t height)

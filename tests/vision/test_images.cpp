@@ -13,6 +13,7 @@
 
 #include "image_files.hpp"
 #include "image_header.hpp"
+#include "mono_clock.hpp"
 #include "vision_error.hpp"
 #include "vision_fixture.hpp"
 
@@ -164,6 +165,13 @@ void damaged_files_refused(void **)
     assert_string_equal(error_of(write_bytes("no_sof.jpg", {0xff, 0xd8, 0xff, 0xd9})).c_str(),
                         "a JPEG without a frame header before its image data: damaged");
     assert_string_equal(error_of(write_bytes("cut.jpg", {0xff, 0xd8, 0xff, 0xe0, 0x40, 0})).c_str(), cut);
+    Bytes fill = {0xff, 0xd8};  // fill bytes, read one by one: with a seek each, 4 MiB of them took 9 s
+    fill.resize(5 << 20, 0xff);
+    const int64_t t0 = ks::mono_us();
+    assert_string_equal(error_of(write_bytes("fill.jpg", fill)).c_str(), "a JPEG without a frame header in its first 4 MiB: damaged");
+    const double took = double(ks::mono_us() - t0) * 1e-6;
+    std::printf("4 MiB of fill bytes read in %.2f s\n", took);
+    assert_true(took < 3.0);  // 0.25 s under the sanitizers, 9 s with a seek a byte
     Bytes tif = grey_tiff(false, 8, 8, 3);
     tif[10] = 0x7f;  // the directory's first tag, ImageWidth, becomes another one
     assert_string_equal(error_of(write_bytes("no_width.tif", tif)).c_str(), "a TIFF without its width and height: damaged");
