@@ -46,7 +46,9 @@ expect 2 "--joints takes ideal or lag, not 'fast'" --joints fast
 # task FILE SED: host/tasks/carry.json edited by SED, as FILE
 task() { sed "$2" host/tasks/carry.json >"$tmp/$1"; }
 task long.json 's/"duration": 10.0/"duration": 2e8/'
-expect 2 "long.json: duration: expected at most 10000000 periods of sim.dt 0.05 s, got 200000000 s, 3999999941 periods" \
+# refused by the task-file reader already (a duration is at most 1e7 s, docs/tasks.md); the simulator's
+# own period limit is checked by the two cases below
+expect 2 "long.json: duration: expected a task duration in (0, 1e7] (s), got 200000000" \
   --task "$tmp/long.json" --out "$tmp/long"
 [ -e "$tmp/long" ] && fail "a refused task wrote $tmp/long"
 # one period over the limit: 500000 s / 0.05 s + 1 (period 0)
