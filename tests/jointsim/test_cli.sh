@@ -63,7 +63,7 @@ known=$(sed -n "s/.*unknown command 'nosuch' (\(.*\)).*/\1/p" <<<"$err" | tr -d 
 checks=$((checks + 1))
 [ -n "$help_actions" ] && [ "$help_actions" = "$known" ] ||
   fail "actions in --help '$help_actions' are not those the parser knows '$known'"
-[ "$(wc -w <<<"$help_actions")" -eq 8 ] || fail "--help lists $(wc -w <<<"$help_actions") actions, want 8"
+[ "$(wc -w <<<"$help_actions")" -eq 9 ] || fail "--help lists $(wc -w <<<"$help_actions") actions, want 9"
 
 # ---- bad options: exit 2, the option named ------------------------------------------------------------
 expect 2 "unknown option '--bogus'" --bogus

@@ -27,6 +27,9 @@ static void each_action_of_the_help(void **state)
     a = parsed("restore 1");
     assert_int_equal(a.kind, KS_ACT_RESTORE);
     assert_int_equal(a.node, 1);
+    a = parsed("noheartbeat 6");
+    assert_int_equal(a.kind, KS_ACT_NOHEARTBEAT);
+    assert_int_equal(a.node, 6);
     a = parsed("stick 24"); /* KS_BUS_MAX_NODE */
     assert_int_equal(a.kind, KS_ACT_STICK);
     assert_int_equal(a.node, 24);
@@ -67,7 +70,8 @@ static void each_action_of_the_help(void **state)
     a = parsed("quit");
     assert_int_equal(a.kind, KS_ACT_QUIT);
     /* NODE may be "all" */
-    const char *all[] = {"silence all", "restore all", "stick all", "emcy all 0x1000", "fault all"};
+    const char *all[] = {"silence all", "restore all", "noheartbeat all", "stick all", "emcy all 0x1000",
+                         "fault all"};
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) assert_int_equal(parsed(all[i]).node, 0);
 }
 
@@ -127,13 +131,15 @@ static void malformed_lines_rejected(void **state)
     rejected("emcy 1 -5", "EMCY code '-5'", NULL);
     rejected("emcy 1 0x23g0", "EMCY code '0x23g0'", NULL);
     /* unknown action: named, and the known ones listed */
-    rejected("dance 3", "unknown command 'dance'", "silence, restore, stick, emcy, fault, drop, status, quit");
+    rejected("dance 3", "unknown command 'dance'",
+             "silence, restore, noheartbeat, stick, emcy, fault, drop, status, quit");
     rejected("Silence 3", "unknown command 'Silence'", NULL);
     rejected("3 silence", "unknown command '3'", NULL);
     /* wrong number of words */
     rejected("silence", "usage: silence NODE", NULL);
     rejected("silence 1 2", "usage: silence NODE", NULL);
     rejected("fault", "usage: fault NODE", NULL);
+    rejected("noheartbeat 1 2", "usage: noheartbeat NODE", NULL);
     rejected("emcy 2", "usage: emcy NODE CODE [fault]", NULL);
     rejected("emcy 2 0x2310 now", "usage: emcy NODE CODE [fault]", NULL);
     rejected("drop", "usage: drop FRACTION | drop NODE FRACTION", NULL);
@@ -217,6 +223,7 @@ static void canonical_text_round_trips(void **state)
         const char *in, *out;
     } cases[] = {
         {"silence 3", "silence 3"},       {"restore all", "restore all"},     {"stick 24", "stick 24"},
+        {"noheartbeat 2", "noheartbeat 2"},
         {"emcy 2 8976", "emcy 2 0x2310"}, {"emcy 2 0x2310 fault", "emcy 2 0x2310 fault"},
         {"emcy all 0xff00", "emcy all 0xFF00"}, {"fault 1", "fault 1"}, {"drop 0.1", "drop all 0.100"},
         {"drop 4 1", "drop 4 1.000"},     {"status", "status"},               {"quit", "quit"},
@@ -288,9 +295,13 @@ static void apply_to_one_or_all(void **state)
     assert_int_equal(ks_action_apply(&a, drives, 3, bus_t), 0);
     assert_int_equal(drives[0].state, KS_DS_FAULT_REACTION_ACTIVE);
     assert_int_equal(drives[1].state, KS_DS_SWITCH_ON_DISABLED);
+    a = parsed("noheartbeat 3");
+    assert_int_equal(ks_action_apply(&a, drives, 3, bus_t), 0);
+    assert_int_equal(drives[0].beat_muted + drives[1].beat_muted * 2 + drives[2].beat_muted * 4, 4);
     a = parsed("restore all");
     assert_int_equal(ks_action_apply(&a, drives, 3, bus_t), 0);
-    for (int i = 0; i < 3; i++) assert_true(!drives[i].silenced && !drives[i].stuck && drives[i].drop == 0.0);
+    for (int i = 0; i < 3; i++)
+        assert_true(!drives[i].silenced && !drives[i].beat_muted && !drives[i].stuck && drives[i].drop == 0.0);
     /* no such node: refused, nothing done */
     three_drives();
     a = parsed("silence 4");
@@ -322,6 +333,8 @@ static void status_line(void **state)
     ks_action_apply(&a, drives, 3, bus_t);
     a = parsed("stick 3");
     ks_action_apply(&a, drives, 3, bus_t);
+    a = parsed("noheartbeat 1");
+    ks_action_apply(&a, drives, 3, bus_t);
     ks_can_frame f;
     ks_enc_nmt(&f, KS_NMT_START, 1);
     for (int i = 0; i < 3; i++) ks_drive_on_frame(&drives[i], &f, bus_t);
@@ -329,7 +342,7 @@ static void status_line(void **state)
     ks_status_format(buf, sizeof buf, 42, drives, 3);
     /* out: 3 boot-ups + 1 EMCY; node 2 silenced: its NMT frame unseen, nothing sent since */
     assert_string_equal(buf, "frames in 42 out 4 (dropped 0, silenced 0, refused 0) sdo aborts 0 jumps 0 |"
-                             " 1:O/SOD+err2310 2:P/SOD+silent 3:P/SOD+stuck+drop0.25");
+                             " 1:O/SOD+noheartbeat+err2310 2:P/SOD+silent 3:P/SOD+stuck+drop0.25");
     /* too small a buffer: cut, terminated, never overrun */
     char small[20];
     ks_status_format(small, sizeof small, 42, drives, 3);

@@ -1,4 +1,5 @@
-/* Fault injection of the simulated drive: silence (nothing out, nothing processed, time goes on), restore,
+/* Fault injection of the simulated drive: silence (nothing out, nothing processed, time goes on), a muted
+ * heartbeat (no beat, its phase kept, every other frame as before), restore,
  * stick (position frozen while the drive reports following), EMCY (the CiA 301 frame: code, error register,
  * 0x1001 / 0x603F, warning bit; with fault: FAULT and statusword bit 3), fault without EMCY, and the drop
  * fraction measured over many frames against binomial bounds. */
@@ -104,16 +105,49 @@ static void silence_keeps_time_going(void **state)
     assert_int_equal(X.d.stats.tx_silenced, 3);
 }
 
+static void muted_heartbeat_sends_everything_else(void **state)
+{
+    (void)state;
+    fx_init(&X);
+    fx_enable(&X);
+    uint32_t t0 = X.t;
+    assert_int_equal(fx_write(&X, 0x1017, 0, 2, 10), 0); /* beats due at t0 + 10, 20, ... ms */
+    fx_clear(&X);
+    ks_drive_set_beat_muted(&X.d, 1);
+    fx_run(&X, 35000, 1000);
+    assert_int_equal(fx_count_id(&X, 0x700u + FX_NODE), 0);
+    assert_int_equal(X.d.stats.beats_muted, 3);
+    /* PDOs, SDO answers and EMCY still go out */
+    assert_int_equal(fx_sync(&X, NULL), 1);
+    ks_sdo r;
+    assert_int_equal(fx_sdo(&X, 0x40, 0x1000, 0, 0, &r), 1);
+    ks_drive_inject_emcy(&X.d, 0x2310, 0, X.t);
+    assert_int_equal(fx_count_id(&X, EMCY_ID), 1);
+    assert_int_equal(X.d.stats.tx_silenced, 0);
+    /* restore: the beats come back in their phase, at t0 + 40 and 50 ms */
+    ks_drive_restore(&X.d, X.t);
+    fx_clear(&X);
+    fx_run(&X, 20000, 1000);
+    assert_int_equal(X.cap.n, 2);
+    assert_int_equal(X.cap.f[0].id, 0x700u + FX_NODE);
+    assert_int_equal(X.cap.t[0], t0 + 40000);
+    assert_int_equal(X.cap.t[1], t0 + 50000);
+    assert_int_equal(X.d.beat_muted, 0);
+    assert_int_equal(X.d.stats.beats_muted, 3);
+}
+
 static void restore_ends_every_injection(void **state)
 {
     (void)state;
     fx_init_tau(&X, 0.0);
     fx_enable(&X);
     ks_drive_set_silence(&X.d, 1);
+    ks_drive_set_beat_muted(&X.d, 1);
     ks_drive_set_stick(&X.d, 1);
     ks_drive_set_drop(&X.d, 1.0);
     ks_drive_restore(&X.d, X.t);
     assert_int_equal(X.d.silenced, 0);
+    assert_int_equal(X.d.beat_muted, 0);
     assert_int_equal(X.d.stuck, 0);
     assert_true(X.d.drop == 0.0);
     /* answers again, moves again, loses nothing */
@@ -459,6 +493,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(silence_sends_and_sees_nothing),
         cmocka_unit_test(silence_keeps_time_going),
+        cmocka_unit_test(muted_heartbeat_sends_everything_else),
         cmocka_unit_test(restore_ends_every_injection),
         cmocka_unit_test(stick_freezes_the_position),
         cmocka_unit_test(emcy_frame_per_cia301),

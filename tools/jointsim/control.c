@@ -108,7 +108,8 @@ int ks_action_parse(const char *line, ks_action *a, char *err, size_t err_len)
         const char *name;
         ks_action_kind kind;
     } const node_cmds[] = {
-        {"silence", KS_ACT_SILENCE}, {"restore", KS_ACT_RESTORE}, {"stick", KS_ACT_STICK}, {"fault", KS_ACT_FAULT}};
+        {"silence", KS_ACT_SILENCE}, {"restore", KS_ACT_RESTORE}, {"noheartbeat", KS_ACT_NOHEARTBEAT},
+        {"stick", KS_ACT_STICK},     {"fault", KS_ACT_FAULT}};
     for (size_t i = 0; i < sizeof node_cmds / sizeof node_cmds[0]; i++) {
         if (strcmp(cmd, node_cmds[i].name) != 0) continue;
         if (nargs != 1) {
@@ -146,7 +147,8 @@ int ks_action_parse(const char *line, ks_action *a, char *err, size_t err_len)
         a->kind = strcmp(cmd, "status") == 0 ? KS_ACT_STATUS : KS_ACT_QUIT;
         return 1;
     }
-    fail(err, err_len, "unknown command '%s' (silence, restore, stick, emcy, fault, drop, status, quit)", cmd);
+    fail(err, err_len, "unknown command '%s' (silence, restore, noheartbeat, stick, emcy, fault, drop, status, quit)",
+         cmd);
     return -1;
 }
 
@@ -192,6 +194,7 @@ static void apply_one(const ks_action *a, ks_drive *d, uint32_t now_us)
     switch (a->kind) {
     case KS_ACT_SILENCE: ks_drive_set_silence(d, 1); break;
     case KS_ACT_RESTORE: ks_drive_restore(d, now_us); break;
+    case KS_ACT_NOHEARTBEAT: ks_drive_set_beat_muted(d, 1); break;
     case KS_ACT_STICK: ks_drive_set_stick(d, 1); break;
     case KS_ACT_EMCY: ks_drive_inject_emcy(d, a->code, a->fault, now_us); break;
     case KS_ACT_FAULT: ks_drive_inject_fault(d, now_us); break;
@@ -222,6 +225,7 @@ void ks_action_format(const ks_action *a, char *buf, size_t len)
     switch (a->kind) {
     case KS_ACT_SILENCE: snprintf(buf, len, "silence %s", node); break;
     case KS_ACT_RESTORE: snprintf(buf, len, "restore %s", node); break;
+    case KS_ACT_NOHEARTBEAT: snprintf(buf, len, "noheartbeat %s", node); break;
     case KS_ACT_STICK: snprintf(buf, len, "stick %s", node); break;
     case KS_ACT_EMCY: snprintf(buf, len, "emcy %s 0x%04X%s", node, (unsigned)a->code, a->fault ? " fault" : ""); break;
     case KS_ACT_FAULT: snprintf(buf, len, "fault %s", node); break;
@@ -275,6 +279,7 @@ void ks_status_format(char *buf, size_t len, uint32_t frames_in, const ks_drive 
         const ks_drive *d = &drives[i];
         append(buf, len, &used, " %u:%c/%s", (unsigned)d->cfg.node, nmt_letter(d->nmt), ks_drive_state_name(d->state));
         if (d->silenced) append(buf, len, &used, "+silent");
+        if (d->beat_muted) append(buf, len, &used, "+noheartbeat");
         if (d->stuck) append(buf, len, &used, "+stuck");
         if (d->drop > 0.0) append(buf, len, &used, "+drop%.2f", d->drop);
         if (d->error_register) append(buf, len, &used, "+err%04X", (unsigned)d->error_code);

@@ -14,7 +14,8 @@ extern "C" {
 
 typedef enum {
     KS_ACT_SILENCE, /* silence NODE */
-    KS_ACT_RESTORE, /* restore NODE: end silence, stick, drop, clear a warning */
+    KS_ACT_RESTORE, /* restore NODE: end silence, a muted heartbeat, stick, drop, clear a warning */
+    KS_ACT_NOHEARTBEAT, /* noheartbeat NODE */
     KS_ACT_STICK,   /* stick NODE */
     KS_ACT_EMCY,    /* emcy NODE CODE [fault] */
     KS_ACT_FAULT,   /* fault NODE */

@@ -159,7 +159,10 @@ void ks_drive_advance(ks_drive *d, uint32_t now_us)
 
     uint32_t period = (uint32_t)d->heartbeat_ms * 1000u;
     if (period > 0 && ks_age_reached(&d->heartbeat_age, now_us, period)) {
-        send_heartbeat(d);
+        if (d->beat_muted)
+            d->stats.beats_muted++;
+        else
+            send_heartbeat(d);
         ks_age_restart(&d->heartbeat_age, now_us, d->heartbeat_age.age_us % period); /* keep the phase, skip missed beats */
     }
 }
@@ -721,6 +724,8 @@ int32_t ks_drive_position(const ks_drive *d) { return round_i32(d->pos); }
 
 void ks_drive_set_silence(ks_drive *d, int on) { d->silenced = on != 0; }
 
+void ks_drive_set_beat_muted(ks_drive *d, int on) { d->beat_muted = on != 0; }
+
 void ks_drive_set_stick(ks_drive *d, int on) { d->stuck = on != 0; }
 
 void ks_drive_set_drop(ks_drive *d, double fraction)
@@ -759,6 +764,7 @@ void ks_drive_restore(ks_drive *d, uint32_t now_us)
 {
     ks_drive_advance(d, now_us);
     d->silenced = 0;
+    d->beat_muted = 0;
     d->stuck = 0;
     d->drop = 0.0;
     if (d->error_register && d->state != KS_DS_FAULT && d->state != KS_DS_FAULT_REACTION_ACTIVE) clear_error(d);

@@ -87,6 +87,7 @@ typedef struct {
     uint32_t tx;            /* frames handed to the bus */
     uint32_t tx_dropped;    /* frames lost on purpose (drop fraction) */
     uint32_t tx_silenced;   /* frames not sent because silenced */
+    uint32_t beats_muted;   /* heartbeats not sent because the heartbeat is muted */
     uint32_t tx_failed;     /* frames the bus refused */
     uint32_t syncs;         /* SYNCs processed */
     uint32_t sdo_aborts;    /* SDO aborts sent (or that would have been sent) */
@@ -135,7 +136,7 @@ typedef struct {
     double pos;             /* actual position, counts, continuous (the encoder rounds it) */
     double vel;             /* counts/s over the last advance */
     /* fault injection */
-    uint8_t silenced, stuck;
+    uint8_t silenced, stuck, beat_muted;
     double drop;            /* fraction of outgoing frames lost, 0..1 */
     uint32_t rng;
     ks_drive_stats stats;
@@ -165,6 +166,9 @@ int32_t ks_drive_position(const ks_drive *d);
 /* Silence on: the drive sends nothing and sees no frame (its dynamics and timers go on). */
 void ks_drive_set_silence(ks_drive *d, int on);
 
+/* Heartbeat muted: the producer keeps its phase but sends no heartbeat; everything else goes on. */
+void ks_drive_set_beat_muted(ks_drive *d, int on);
+
 /* Stick on: the position is frozen although the drive reports following. */
 void ks_drive_set_stick(ks_drive *d, int on);
 
@@ -178,8 +182,8 @@ void ks_drive_inject_emcy(ks_drive *d, uint16_t code, int enter_fault, uint32_t 
 /* Fault without EMCY: fault reaction active, then FAULT; 0x603F = KS_EMCY_FAULT_GENERIC. */
 void ks_drive_inject_fault(ks_drive *d, uint32_t now_us);
 
-/* Ends silence, stick and drop; clears a warning left by ks_drive_inject_emcy without fault (EMCY 0x0000).
- * A latched FAULT stays until the manager's fault reset. */
+/* Ends silence, a muted heartbeat, stick and drop; clears a warning left by ks_drive_inject_emcy without
+ * fault (EMCY 0x0000). A latched FAULT stays until the manager's fault reset. */
 void ks_drive_restore(ks_drive *d, uint32_t now_us);
 
 /* Short name of a 402 state ("SOD", "RTSO", "SO", "OE", "QSA", "FRA", "FAULT", "NRTSO"). */
