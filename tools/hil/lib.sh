@@ -15,6 +15,8 @@
 #   hil_wait NAME [S]         wait (up to S s, default 30) for NAME to exit; returns its status (124: still running)
 #   hil_stop NAME [S]         SIGTERM, then SIGKILL after S s (default 5); returns its status (143 = died of SIGTERM)
 #   hil_running NAME          true while NAME runs
+#   hil_signal NAME SIG       send signal SIG (STOP, CONT, KILL...) to NAME; hil_wait reaps a killed one
+#   hil_pid NAME              NAME's process id
 #   hil_wait_log NAME ERE [S] wait (default 10 s) until NAME's log has a line matching ERE
 #   hil_frames [ERE]          frames in $CANDUMP so far (matching ERE, e.g. ' 123#')
 #   hil_wait_frames N [ERE] [S]  wait (default 10 s) until hil_frames [ERE] >= N
@@ -59,6 +61,18 @@ hil_run() {
 hil_running() {
   local pid=${_hil_pid[$1]:-}
   [ -n "$pid" ] && _hil_alive "$pid"
+}
+
+hil_pid() {
+  local pid=${_hil_pid[$1]:-}
+  [ -n "$pid" ] || { echo "hil_pid: no process $1" >&2; return 127; }
+  echo "$pid"
+}
+
+hil_signal() {
+  local pid=${_hil_pid[$1]:-}
+  [ -n "$pid" ] || { echo "hil_signal: no process $1" >&2; return 127; }
+  kill -"$2" "$pid" && echo "hil_signal $1 (pid $pid): SIG$2"
 }
 
 hil_wait() {
@@ -185,6 +199,7 @@ hil_check() {
 
 _hil_cleanup() {
   local name
+  cp "$HIL_LOGS"/*.log "$OUT"/ 2>/dev/null   # first too: a guest too slow to stop everything in time leaves them
   for name in "${!_hil_pid[@]}"; do
     hil_running "$name" && hil_stop "$name" 3 >/dev/null
   done
