@@ -14,17 +14,7 @@ import subprocess
 import sys
 import tempfile
 
-BUILD = os.environ.get("BUILD", "build")
-VENV = os.environ.get("KS_VENV") or os.path.join(os.path.expanduser("~"), ".cache", "kinsync", "venv")
-HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.dirname(os.path.dirname(HERE))
-fails = []
-
-
-def check(ok, what):
-    print(("ok  " if ok else "FAIL") + " " + what)
-    if not ok:
-        fails.append(what)
+from report_checks import BUILD, HERE, REPO, VENV, check, done
 
 
 def event(number, channel, data, utime=1_700_001_004_990_000):
@@ -128,5 +118,4 @@ with tempfile.TemporaryDirectory() as d:
     bad = subprocess.run(["/usr/bin/python3", os.path.join(REPO, "tools", "report", "rig_report.py"),
                           os.path.join(HERE, "test.mk"), out, "--build", BUILD], capture_output=True, text=True)
     check(bad.returncode != 0 and "no LCM event" in bad.stderr, f"a non-log file is refused: {bad.stderr.strip()}")
-print(f"test_rig_report: {len(fails)} failed")
-sys.exit(1 if fails else 0)
+done("test_rig_report")

@@ -3,7 +3,7 @@
 gains, planner states, with kinsync-vision its latency and pose error over time, and a summary
 table; one HTML page and summary.json.
 
-usage: rig_report.py LOG OUT_DIR [--build BUILD] [--title TEXT]
+usage: rig_report.py LOG OUT_DIR [--build BUILD] [--title TEXT] [--sweep FAULT_SWEEP_JSON]
 Works on lcm-logger logs, recorded live or from a log replayed with lcm-logplayer.
 Time 0 is the start of the object motion (targets start moving; under kinsync-vision's synthetic
 camera, its true poses start moving), else the first RUN period.
@@ -19,6 +19,7 @@ import numpy as np
 from lcm_log import LogError
 from paper_panels import plot_paper_panels, save
 from rig_summary import summarize
+from sweep_report import report_section
 import matplotlib.pyplot as plt  # after paper_panels chose the Agg backend
 
 
@@ -78,7 +79,7 @@ def plot_vision(v, out_dir):
     return save(fig, out_dir, "vision.png")
 
 
-def write_html(out_dir, title, summary, figures):
+def write_html(out_dir, title, summary, figures, sections=""):
     with open(os.path.join(out_dir, "index.html"), "w") as f:
         f.write(f"<!doctype html><meta charset=utf-8><title>{title}</title>\n<style>body{{font-family:sans-serif;"
                 "margin:2em}td,th{border:1px solid #ccc;padding:3px 6px;font-size:13px}table{border-collapse:"
@@ -105,7 +106,7 @@ def write_html(out_dir, title, summary, figures):
         f.write("<h2>Faults and holds</h2><ul>\n")
         for x in summary["faults"] or ["none"]:
             f.write(f"<li>{html.escape(x)}</li>\n")  # FAULTS text comes from LCM: anyone can write it
-        f.write("</ul>\n")
+        f.write("</ul>\n" + sections)
         for sub, name in figures:
             f.write(f"<h2>{sub}</h2><img src='{name}'>\n")
 
@@ -116,6 +117,7 @@ def main():
     ap.add_argument("out_dir")
     ap.add_argument("--build", default=os.environ.get("BUILD", "build"))
     ap.add_argument("--title", default="kinsync run")
+    ap.add_argument("--sweep", help="the fault sweep's result (tests/hil/sweep_judge.py --json): its table too")
     a = ap.parse_args()
     try:
         summary, log, n_e, t0, msgs = summarize(a.log, a.build)
@@ -133,10 +135,16 @@ def main():
                              "latency_ms_p99": float(np.percentile(v[:, 1], 99)),
                              "pos_err_mm_median": float(np.median(err[:, 2])) if len(err) else None,
                              "rot_err_deg_median": float(np.median(err[:, 3])) if len(err) else None}
+    sweep_html = ""
+    if a.sweep:
+        try:
+            summary["fault_sweep"], sweep_html = report_section(a.sweep)
+        except LogError as e:
+            fail(str(e))
     with open(os.path.join(a.out_dir, "summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
         f.write("\n")
-    write_html(a.out_dir, a.title, summary, figures)
+    write_html(a.out_dir, a.title, summary, figures, sweep_html)
     print(f"rig_report: {os.path.join(a.out_dir, 'index.html')}")
 
 
