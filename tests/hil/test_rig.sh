@@ -4,8 +4,8 @@
 # 3 s limit) as expected failures, into $BUILD/hil/. Checks the exit status and summary.json:
 # every scenario passed, smoke's frames all seen, the LCM scenarios' logs decoded by the Java classes
 # lcm-spy loads (tools/spy/logcheck.sh), the MCU image (QEMU build, --image) was the firmware on
-# the bus of the image_* scenarios (and its watchdog reset it and said so), the self-tests failed
-# for their own reasons.
+# the bus of the image_* scenarios (and its watchdog reset it and said so), the fault sweep's table in
+# the rig report of its run (build/hil/fault_sweep/report/), the self-tests failed for their own reasons.
 # (That a failing scenario makes tools/hil/run exit 1 is checked by test_runner.sh.)
 set -u
 cd "$(dirname "$0")/../.." || exit 1
@@ -55,6 +55,14 @@ for n in names:
                             "--require", "OBJECT_POSES,PLANNER_STATUS,EE_STATE,JOINT_STATE"],
                            capture_output=True, text=True)
         check(r.returncode == 0, f"{n}: the Java classes decode the LCM log, nothing lost ({r.stdout.strip().splitlines()[-1:]})")
+if "fault_sweep" in names:   # its table in the rig report of its run, on the host (matplotlib)
+    sd = os.path.join(out, "fault_sweep")
+    r = subprocess.run(["/usr/bin/python3", "tools/report/rig_report.py", os.path.join(sd, "run.lcmlog"),
+                        os.path.join(sd, "report"), "--build", os.path.dirname(out), "--title", "fault sweep",
+                        "--sweep", os.path.join(sd, "fault_sweep.json")], capture_output=True, text=True)
+    page = os.path.join(sd, "report", "index.html")
+    check(r.returncode == 0 and "<h2>Fault sweep</h2>" in open(page).read(),
+          f"fault_sweep: the rig report with the sweep's table ({page}; {r.stderr.strip()[-200:]})")
 img = d.get("image") or {}
 check(img.get("boots", 0) >= 1 and "no RCC (an emulator)" in (img.get("first_boot") or ""),
       f"the MCU image booted in qemu-system-arm ({img.get('first_boot')})")

@@ -11,8 +11,9 @@
 # lcm_TASK: issue 4's LCM scenarios, task generator -> gateway -> firmware (tests/hil/lcm_common.sh)
 # image_*: the MCU image (QEMU build) as the firmware (tests/hil/image_common.sh): the rig runs it
 # with --image
+# fault_sweep: issue 11's fault sweep on the LCM chain (tests/hil/sweep_faults.sh, docs/firmware.md)
 HIL_OWN := smoke reach silent_drive malformed lcm_carry lcm_pliers lcm_rudder lcm_wrench image_carry \
-            image_watchdog
+            image_watchdog fault_sweep
 HIL_SCENARIOS := $(HIL_OWN) $(filter-out $(HIL_OWN),$(HIL_SCENARIOS))
 HIL_DEPS += $(JOINTSIM) $(FW_POSIX) $(LINKSEND) $(BUSCHECK) $(GATEWAY) $(TASKGEN) $(LCMTYPES_PY) $(FW_QEMU_IMAGE).elf
 HIL_RUN := tools/hil/run --image $(FW_QEMU_IMAGE).elf
