@@ -1,21 +1,26 @@
-/* Damped least squares: x = J^T (J J^T + lambda I)^-1 v, solved as the equivalent
- * least-squares problem min |J x - v|^2 + lambda |x|^2 by Householder QR of [J; sqrt(lambda) I],
- * which keeps float accuracy where forming J J^T would square the condition number. */
+/* Damped least squares: x = J^T (J J^T + lambda I)^-1 v, solved as the equivalent least-squares problem
+ * min |J x - v|^2 + lambda |x|^2 by Householder QR of [J; sqrt(lambda) I], then one step of refinement
+ * by the corrected semi-normal equations (x += R^-1 R^-T g) whose residual g = J^T (v - J x) - lambda x
+ * is summed in about twice float precision (fma products, compensated sums). The QR alone was off by
+ * up to percents of the step at singular poses, where its rounding reaches J's null direction; with the
+ * step, every class of the planner's systems is within 1.3e-6 of double (docs/planner.md, "The DLS solve"). */
 #ifndef KS_DLS_H
 #define KS_DLS_H
 
 #include "ks_model.h"
 
-#define KS_DLS_MAX_ROWS (6 * KS_MAX_EES + KS_MAX_JOINTS)
+#define KS_DLS_MAX_ROWS (6 * KS_MAX_EES) /* rows of J */
 
-/* Workspace for one solve of up to 6*KS_MAX_EES rows and KS_MAX_JOINTS columns. */
+/* Workspace for one solve of up to KS_DLS_MAX_ROWS rows and KS_MAX_JOINTS columns. */
 typedef struct {
-    float a[KS_DLS_MAX_ROWS][KS_MAX_JOINTS];
-    float b[KS_DLS_MAX_ROWS];
+    float a[KS_DLS_MAX_ROWS][KS_MAX_JOINTS];                 /* J, written by the caller, kept */
+    float b[KS_DLS_MAX_ROWS];                                /* v, written by the caller, kept */
+    float qr[KS_DLS_MAX_ROWS + KS_MAX_JOINTS][KS_MAX_JOINTS]; /* [J; sqrt(lambda) I], reduced to R */
+    float qb[KS_DLS_MAX_ROWS + KS_MAX_JOINTS];               /* [v; 0], reduced to Q^T [v; 0] */
 } ks_dls_work;
 
-/* Solves the m x n system whose rows are in w->a[0..m) and right side in w->b[0..m);
- * writes x[0..n). Returns 0, or -1 when the sizes exceed the workspace or lambda <= 0. */
+/* Solves the m x n system whose rows are in w->a[0..m) and right side in w->b[0..m); writes x[0..n).
+ * Returns 0, or -1 when the sizes exceed the workspace or lambda <= 0. */
 int ks_dls_solve(ks_dls_work *w, int m, int n, float lambda, float *x);
 
 #endif

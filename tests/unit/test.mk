@@ -11,7 +11,9 @@ $(UNIT_DIR)/test_kdl.o: HOST_CXXFLAGS += $(KDLREF_CFLAGS)
 $(UNIT_DIR)/test_kdl: $(UNIT_DIR)/test_kdl.o $(call objs,san,$(KDLREF_SRC)) $(UNIT_CORE_OBJS)
 	$(CXX) $(UNIT_LDFLAGS) $^ -o $@ $(KDLREF_LIBS) -lcmocka -lm
 
-$(UNIT_DIR)/test_dls: $(UNIT_DIR)/test_dls.o $(UNIT_CORE_OBJS)
+# test_dls: the planner's systems of tools/dlsstudy (they read the shipped scenarios and task files)
+$(UNIT_DIR)/test_dls.o: INCLUDES += -Itools/dlsstudy
+$(UNIT_DIR)/test_dls: $(UNIT_DIR)/test_dls.o $(call objs,san,$(DLS_SYSTEMS_SRC)) $(UNIT_CORE_OBJS)
 	$(CXX) $(UNIT_LDFLAGS) $^ -o $@ -lcmocka -lm
 
 $(UNIT_DIR)/test_fd $(UNIT_DIR)/test_rotation: $(UNIT_DIR)/%: $(UNIT_DIR)/%.o $(UNIT_CORE_OBJS)

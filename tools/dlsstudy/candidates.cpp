@@ -1,6 +1,8 @@
 #include "candidates.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace ks {
 
@@ -62,24 +64,6 @@ MatF gram(const MatF &a, float lambda)  // a a^T + lambda I, summed in float
     return g;
 }
 
-// a b + c with the sum compensated (Ogita, Rump and Oishi's Dot2: TwoProduct by fma, TwoSum): the
-// result as if summed in about twice float's precision, then rounded once
-VecF mul_exact(const MatF &a, const VecF &b, const VecF &c)
-{
-    VecF out(a.rows());
-    for (int i = 0; i < a.rows(); i++) {
-        float s = c(i), e = 0.0f;
-        for (int k = 0; k < a.cols(); k++) {
-            const float p = a(i, k) * b(k), pe = std::fma(a(i, k), b(k), -p);
-            const float t = s + p, z = t - s;
-            e += ((s - (t - z)) + (p - z)) + pe;
-            s = t;
-        }
-        out(i) = s + e;
-    }
-    return out;
-}
-
 }  // namespace
 
 VecF dls_cholesky_rows(const MatF &j, const VecF &v, float lambda, int refine)
@@ -112,29 +96,88 @@ VecF dls_cholesky_cols(const MatF &j, const VecF &v, float lambda, int refine)
     return x;
 }
 
-VecF dls_cholesky_exact_residual(const MatF &j, const VecF &v, float lambda, int refine)
+VecF dls_qr(const MatF &j, const VecF &v, float lambda, bool pivot, int refine)
 {
-    const MatF jt = j.transpose();
-    const bool rows = j.rows() <= j.cols();
-    MatF l = rows ? gram(j, lambda) : gram(jt, lambda);
-    cholesky(l, lambda);
-    if (rows) {  // y: (J J^T + lambda I) y = v, x = J^T y; residual v - J (J^T y) - lambda y
-        VecF y = v;
-        solve_factored(l, y);
-        for (int step = 0; step < refine; step++) {
-            VecF r = mul_exact(j, mul_exact(jt, y, VecF::Zero(jt.rows())), VecF(lambda * y - v));
-            solve_factored(l, r);
-            y -= r;
-        }
-        return mul_exact(jt, y, VecF::Zero(jt.rows()));
+    const int m = (int)j.rows(), n = (int)j.cols(), rows = m + n;
+    MatF a(rows, n);
+    VecF b = VecF::Zero(rows);
+    a.topRows(m) = j;
+    b.head(m) = v;
+    a.bottomRows(n).setZero();
+    for (int i = 0; i < n; i++) a(m + i, i) = std::sqrt(lambda);
+    // pivot: rows by decreasing max norm and column pivoting (Cox and Higham: row-wise backward stable)
+    std::vector<int> order(rows);
+    for (int i = 0; i < rows; i++) order[i] = i;
+    if (pivot) std::stable_sort(order.begin(), order.end(), [&](int p, int q) {
+        return a.row(p).cwiseAbs().maxCoeff() > a.row(q).cwiseAbs().maxCoeff();
+    });
+    MatF as(rows, n);
+    VecF bs(rows);
+    for (int i = 0; i < rows; i++) {
+        as.row(i) = a.row(order[i]);
+        bs(i) = b(order[i]);
     }
-    VecF x = mul_exact(jt, v, VecF::Zero(jt.rows()));
-    solve_factored(l, x);
-    for (int step = 0; step < refine; step++) {  // residual J^T (v - J x) - lambda x
-        const VecF s = mul_exact(j, VecF(-x), v);
-        VecF r = mul_exact(jt, s, VecF(-lambda * x));
-        solve_factored(l, r);
-        x += r;
+    std::vector<int> perm(n);
+    for (int c = 0; c < n; c++) perm[c] = c;
+    for (int k = 0; k < n; k++) {
+        int best = k;
+        float bestn = -1.0f;
+        for (int c = k; c < (pivot ? n : k + 1); c++) {
+            float s = 0.0f;
+            for (int i = k; i < rows; i++) s += as(i, c) * as(i, c);
+            if (s > bestn) { bestn = s; best = c; }
+        }
+        as.col(k).swap(as.col(best));
+        std::swap(perm[k], perm[best]);
+        float norm = 0.0f;
+        for (int i = k; i < rows; i++) norm += as(i, k) * as(i, k);
+        norm = std::sqrt(norm);
+        const float alpha = as(k, k) > 0.0f ? -norm : norm;
+        VecF u = VecF::Zero(rows);
+        float uu = 0.0f;
+        for (int i = k; i < rows; i++) {
+            u(i) = as(i, k) - (i == k ? alpha : 0.0f);
+            uu += u(i) * u(i);
+        }
+        if (uu > 0.0f) {
+            const float beta = 2.0f / uu;
+            for (int c = k + 1; c < n; c++) {
+                float s = 0.0f;
+                for (int i = k; i < rows; i++) s += u(i) * as(i, c);
+                s *= beta;
+                for (int i = k; i < rows; i++) as(i, c) -= s * u(i);
+            }
+            float s = 0.0f;
+            for (int i = k; i < rows; i++) s += u(i) * bs(i);
+            s *= beta;
+            for (int i = k; i < rows; i++) bs(i) -= s * u(i);
+        }
+        as(k, k) = alpha;
+    }
+    VecF z(n), x(n);
+    for (int k = n - 1; k >= 0; k--) {
+        float s = bs(k);
+        for (int c = k + 1; c < n; c++) s -= as(k, c) * z(c);
+        z(k) = s / as(k, k);
+    }
+    for (int c = 0; c < n; c++) x(perm[c]) = z(c);
+    // corrected semi-normal equations (Bjorck): x += (A^T A)^-1 A^T r through R^T R, r from J itself, in float
+    const MatF jt = j.transpose();
+    for (int step = 0; step < refine; step++) {
+        const VecF g = mul(jt, VecF(v - mul(j, x))) - lambda * x;
+        VecF w(n);
+        for (int c = 0; c < n; c++) w(c) = g(perm[c]);
+        for (int k = 0; k < n; k++) {  // R^T w' = w
+            float t = w(k);
+            for (int i = 0; i < k; i++) t -= as(i, k) * w(i);
+            w(k) = t / as(k, k);
+        }
+        for (int k = n - 1; k >= 0; k--) {  // R d = w'
+            float t = w(k);
+            for (int c = k + 1; c < n; c++) t -= as(k, c) * w(c);
+            w(k) = t / as(k, k);
+        }
+        for (int c = 0; c < n; c++) x(perm[c]) += w(c);
     }
     return x;
 }

@@ -1,4 +1,4 @@
-// kinsync-dls-study: the float DLS solve (ks_dls_solve) and the candidates to replace it (candidates.hpp)
+// kinsync-dls-study: the float DLS solve (ks_dls_solve) and the candidates it was chosen from (candidates.hpp)
 // on the planner's systems (dls_systems.hpp: both robots, the lambda and L each runs with, 5000 poses
 // per robot) against the double reference: the worst relative error of the step per class of pose.
 // docs/planner.md ("The DLS solve") quotes its output.
@@ -41,13 +41,14 @@ struct Candidate {
 };
 
 const Candidate kCandidates[] = {
-    {"ks_dls_solve (QR)", shipped},
+    {"ks_dls_solve", shipped},
+    {"QR (before)", [](const ks::MatF &j, const ks::VecF &v, float l) { return ks::dls_qr(j, v, l, false, 0); }},
+    {"QR + 1 float CSNE", [](const ks::MatF &j, const ks::VecF &v, float l) { return ks::dls_qr(j, v, l, false, 1); }},
+    {"QR sorted, pivoted", [](const ks::MatF &j, const ks::VecF &v, float l) { return ks::dls_qr(j, v, l, true, 0); }},
     {"chol JJ^T", [](const ks::MatF &j, const ks::VecF &v, float l) { return ks::dls_cholesky_rows(j, v, l, 0); }},
     {"chol J^TJ", [](const ks::MatF &j, const ks::VecF &v, float l) { return ks::dls_cholesky_cols(j, v, l, 0); }},
     {"chol smaller", [](const ks::MatF &j, const ks::VecF &v, float l) { return ks::dls_cholesky_smaller(j, v, l, 0); }},
-    {"smaller, 1 refine", [](const ks::MatF &j, const ks::VecF &v, float l) { return ks::dls_cholesky_smaller(j, v, l, 1); }},
     {"smaller, 2 refine", [](const ks::MatF &j, const ks::VecF &v, float l) { return ks::dls_cholesky_smaller(j, v, l, 2); }},
-    {"smaller, 2 exact", [](const ks::MatF &j, const ks::VecF &v, float l) { return ks::dls_cholesky_exact_residual(j, v, l, 2); }},
 };
 constexpr int kN = sizeof kCandidates / sizeof kCandidates[0];
 
