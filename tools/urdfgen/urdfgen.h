@@ -10,9 +10,12 @@
 namespace urdfgen {
 
 // Bad input. what() is "ELEMENT: what is wrong (how to fix)"; main() prefixes "urdfgen: FILE: ".
+// s with control bytes (NUL, newlines, ...) written as \xNN: a message quotes the file's own bytes
+std::string printable(const std::string &s);
+
 struct InputError : std::runtime_error {
     InputError(const std::string &element, const std::string &problem, const std::string &fix)
-        : std::runtime_error(element + ": " + problem + " (" + fix + ")") {}
+        : std::runtime_error(printable(element + ": " + problem) + " (" + fix + ")") {}
 };
 
 // OUT.c cannot be written. what() is "what failed: why (how to fix)"; main() prefixes "urdfgen: OUT.c: ".

@@ -6,6 +6,7 @@
 #include <tinyxml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <set>
@@ -21,6 +22,21 @@ bool is_c_identifier(const std::string &s)
         if (!ok) return false;
     }
     return true;
+}
+
+std::string printable(const std::string &s)
+{
+    std::string out;
+    for (unsigned char c : s) {
+        if (c >= 0x20 && c != 0x7f) {
+            out += static_cast<char>(c);
+        } else {
+            char hex[5];
+            std::snprintf(hex, sizeof hex, "\\x%02X", c);
+            out += hex;
+        }
+    }
+    return out;
 }
 
 std::string excerpt(const std::string &s, size_t keep)
