@@ -2,7 +2,8 @@
 """make bench, on the target: runs kinsync-stm32f405-bench in qemu-system-arm (netduinoplus2) with
 -icount shift=0 and prints, for dual_arm_13's four planner settings, the instructions of one period
 and an estimate of its cycles and time at 168 MHz; the stack and flash the image uses; the headroom
-at 100 Hz and 1 kHz.
+at 100 Hz and 1 kHz; then the period per part: FK, Jacobians, DLS solve and limits, each re-run by
+the image on its own on the period's own inputs (target/bench_parts.c), and the rest of the period.
 
 Two independent counts of the same instructions: the image's own SysTick around each step (with
 -icount shift=0 one instruction is 1 ns of virtual time, and SysTick counts 168 of every 1000), and
@@ -10,6 +11,8 @@ QEMU's trace of every translation block executed between ks_bench_begin and ks_b
 in_asm,exec,nochain), which also gives the instruction mix. Cycles are the mix weighted with the
 Cortex-M4 costs below (ARM DDI 0439 table 3-1 and the FPU's table 7-1): an estimate, not a
 measurement; flash wait states are taken as hidden by the ART accelerator (prefetch and caches on).
+Each part and the period must be counted alike by both (1 % + 10 instructions), and the parts' medians
+must sum to the period's within 3 %, or the script fails.
 
 usage: image_bench.py ELF [--keep-trace FILE]"""
 import argparse
@@ -52,8 +55,15 @@ MULTI = {"push", "pop", "ldm", "ldmia", "ldmdb", "stm", "stmia", "stmdb", "vpush
          "vldmdb", "vstmdb", "vldm", "vstm"}
 CONDITIONS = ("eq", "ne", "cs", "hs", "cc", "lo", "mi", "pl", "vs", "vc", "hi", "ls", "ge", "lt", "gt", "le", "al")
 
+PARTS = ["fk", "jacobians", "dls", "limits"]  # timed after each period, in this order (target/bench.h)
+PART_NAMES = {"fk": "FK", "jacobians": "Jacobians", "dls": "DLS solve", "limits": "limits", "rest": "rest"}
+SUM_TOLERANCE = 0.03  # the parts' medians sum to the period's median within 3 %, or the bench fails
+LINE = re.compile(r"^bench (\S+) network (\S+)(?: part (\S+))? steps (\d+) systick min -?\d+ median (-?\d+) max -?\d+$")
 INSN = re.compile(r"^0x([0-9a-f]+):\s+((?:[0-9a-f]{4} ?)+)\s+(\S+)\s*(.*)$")
-TRACE = re.compile(r"^Trace \d+: 0x[0-9a-f]+ \[[0-9a-f]+/([0-9a-f]+)/")
+TRACE = re.compile(r"^Trace \d+: 0x[0-9a-f]+ \[[0-9a-f]+/([0-9a-f]+)/[0-9a-f]+/([0-9a-f]+)\]")
+REWOUND = re.compile(r"^cpu_io_recompile: rewound execution of TB to ([0-9a-f]+)")
+STOPPED = "Stopped execution of TB chain before"
+CF_COUNT_MASK = 0x1FF  # the block's instruction limit in its cflags (QEMU 7.2), 0: none
 
 
 def base(mnemonic):
@@ -93,42 +103,78 @@ def parse_tbs(log):
 
 
 def windows(log, tbs, begin, end):
-    """per measured step: (instructions, cycles, mix) from the executed blocks between the markers"""
-    out, inside, pending = [], False, None
+    """per measured step: (instructions, cycles, mix) from the executed blocks between the markers, each
+    counted when the next block shows where it ended. -icount cuts a block short at an I/O access that is
+    not its last instruction (the SysTick reads: "rewound execution of TB to" the access, run again as a
+    block of its own) and leaves one unexecuted when its instruction budget ran out ("Stopped execution")."""
+    out, inside, held = [], False, None
     counts, cycles, mix = 0, 0, {}
 
-    def close_branch(next_pc):
-        nonlocal cycles
-        if pending is not None:
-            pc, size, m = pending
-            cycles += 3 if next_pc != pc + size else 1
-    for line in log:
-        t = TRACE.match(line)
-        if not t:
-            continue
-        pc = int(t.group(1), 16)
-        if pc == begin:
-            inside, counts, cycles, mix, pending = True, 0, 0, {}, None
-            continue
-        if pc == end and inside:
-            close_branch(pc)
-            out.append((counts, cycles, mix))
-            inside = False
-            continue
-        if not inside:
-            continue
-        close_branch(pc)
-        pending = None
-        for ipc, size, m, ops in tbs[pc]:
+    def count(block, next_pc):
+        nonlocal counts, cycles
+        for k, (pc, size, m, ops) in enumerate(block):
             counts += 1
             mix[m] = mix.get(m, 0) + 1
             if m in BRANCHES:
-                pending = (ipc, size, m)
+                cycles += 3 if k == len(block) - 1 and next_pc != pc + size else 1
             elif m in MULTI:
                 cycles += multi_cost(m, ops)
             else:
                 cycles += COST.get(m, 1)
+    for line in log:
+        t = TRACE.match(line)
+        if not t:
+            r = REWOUND.match(line)
+            if inside and held and r:
+                held = [i for i in held if i[0] < int(r.group(1), 16)]
+            elif inside and line.startswith(STOPPED):
+                held = []
+            continue
+        pc = int(t.group(1), 16)
+        if pc == begin:
+            inside, counts, cycles, mix, held = True, 0, 0, {}, None
+            continue
+        if not inside:
+            continue
+        if held is not None:
+            count(held, pc)
+        if pc == end:
+            out.append((counts, cycles, mix))
+            inside = False
+            continue
+        held = tbs[pc][:int(t.group(2), 16) & CF_COUNT_MASK or None]  # a block of the first n only
     return out
+
+
+def disagree(what, insns, systick):
+    """the trace's and SysTick's counts of the same code differ by more than 1 % + 10 instructions"""
+    if abs(insns - systick * NS_PER_COUNT) <= 0.01 * insns + 10:
+        return False
+    print(f"image_bench: the trace ({insns:.0f}) and SysTick ({systick * NS_PER_COUNT:.0f}) disagree for {what}",
+          file=sys.stderr)
+    return True
+
+
+def print_parts(rows):
+    """the table of the parts; True when a run's parts do not sum to its period within SUM_TOLERANCE"""
+    print("per part of the period (each timed on its own on the period's inputs, medians; the rest is the period "
+          "less the four parts, period by period: errors, rotation logs, network, building the systems, bookkeeping)")
+    print(f"{'method':<12} {'network':<8} {'part':<10} {'instructions':>12} {'(SysTick)':>10} {'est. cycles':>12}"
+          f" {'of the period':>14}")
+    bad = False
+    for method, network in dict.fromkeys((r[0], r[1]) for r in rows):
+        mine = [r for r in rows if r[:2] == (method, network)]
+        for _, _, part, insns, systick, cyc, period in mine:
+            print(f"{method:<12} {network:<8} {PART_NAMES[part]:<10} {insns:>12.0f} {systick:>10.0f} {cyc:>12.0f}"
+                  f" {100 * insns / period:>13.1f}%")
+        total, period = sum(r[3] for r in mine), mine[0][6]
+        print(f"{method:<12} {network:<8} {'sum':<10} {total:>12.0f} {'':>10} {'':>12} {100 * total / period:>13.1f}%"
+              f"  (the period: {period:.0f})")
+        if abs(total - period) > SUM_TOLERANCE * period:
+            print(f"image_bench: {method} network {network}: the parts sum to {total:.0f}, not within "
+                  f"{100 * SUM_TOLERANCE:.0f} % of the period's {period:.0f}", file=sys.stderr)
+            bad = True
+    return bad
 
 
 def symbol(elf, name):
@@ -166,37 +212,47 @@ def main():
     q.kill()
     q.wait()
     bench = [l.split(": ", 1)[-1] for l in lines if "bench " in l]
-    runs = [l for l in bench if l.startswith("bench ") and " steps " in l]
-    if len(runs) != 4:
-        sys.exit("image_bench: the image did not report four runs:\n  " + "\n  ".join(bench))
+    counts = {}  # (method, network) -> {"period" or a part: SysTick median}, in the image's order
+    for l in bench:
+        m = LINE.match(l)
+        if m:
+            counts.setdefault((m[1], m[2]), {})[m[3] or "period"] = int(m[5])
+    if len(counts) != 4 or any(list(c) != ["period"] + PARTS + ["rest"] for c in counts.values()):
+        sys.exit("image_bench: the image did not report four runs and their parts:\n  " + "\n  ".join(bench))
+    steps_per_run = int(LINE.match(next(l for l in bench if LINE.match(l)))[4])
     with open(trace) as f:
         log = f.read().splitlines()
     tbs = parse_tbs(log)
     steps = windows(log, tbs, begin, end)
     if not a.keep_trace:
         os.remove(trace)
-    per_run = len(steps) // 4
+    per_step = 1 + len(PARTS)  # the period's bracket, then each part's (target/bench.h)
+    if len(steps) != 4 * steps_per_run * per_step:
+        sys.exit(f"image_bench: {len(steps)} brackets in the trace, not 4 runs x {steps_per_run} periods x {per_step}")
     print(f"kinsync bench on the target: dual_arm_13, one planner period executed by "
-          f"{os.path.basename(a.elf)} in qemu-system-arm (netduinoplus2, -icount shift=0), {per_run} periods each")
+          f"{os.path.basename(a.elf)} in qemu-system-arm (netduinoplus2, -icount shift=0), {steps_per_run} periods each")
     print(f"{'method':<12} {'network':<8} {'instructions':>12} {'(SysTick)':>10} {'est. cycles':>12} {'est. us at 168 MHz':>19}"
           f" {'of 10 ms':>9} {'of 1 ms':>8}")
-    total_mix, mismatch = {}, False
-    for r, line in enumerate(runs):
-        f = line.split()
-        method, network, median_counts = f[1], f[3], int(f[f.index("median") + 1])
-        mine = steps[r * per_run:(r + 1) * per_run]
-        insns = statistics.median(s[0] for s in mine)
-        cyc = statistics.median(s[1] for s in mine)
-        for s in mine:
+    total_mix, mismatch, rows = {}, False, []
+    for r, ((method, network), c) in enumerate(counts.items()):
+        mine = steps[r * steps_per_run * per_step:(r + 1) * steps_per_run * per_step]
+        period = mine[0::per_step]
+        parts = {p: mine[1 + i::per_step] for i, p in enumerate(PARTS)}
+        parts["rest"] = [tuple(s[k] - sum(parts[p][i][k] for p in PARTS) for k in (0, 1)) for i, s in enumerate(period)]
+        insns = statistics.median(s[0] for s in period)
+        cyc = statistics.median(s[1] for s in period)
+        for s in period:
             for k, v in s[2].items():
                 total_mix[k] = total_mix.get(k, 0) + v
-        if abs(insns - median_counts * NS_PER_COUNT) > 0.01 * insns + 10:
-            print(f"image_bench: the trace ({insns:.0f}) and SysTick ({median_counts * NS_PER_COUNT:.0f}) "
-                  f"disagree for {method} network {network}", file=sys.stderr)
-            mismatch = True
+        mismatch |= disagree(f"{method} network {network}", insns, c["period"])
         us = cyc / CPU_HZ * 1e6
-        print(f"{method:<12} {network:<8} {insns:>12.0f} {median_counts * NS_PER_COUNT:>10.0f} {cyc:>12.0f} {us:>19.0f}"
+        print(f"{method:<12} {network:<8} {insns:>12.0f} {c['period'] * NS_PER_COUNT:>10.0f} {cyc:>12.0f} {us:>19.0f}"
               f" {us / 1e4 * 100:>8.1f}% {us / 1e3 * 100:>7.1f}%")
+        for p, w in parts.items():
+            part = statistics.median(s[0] for s in w)
+            if p != "rest":  # the rest is the period less the parts: its two counts differ by no more than theirs
+                mismatch |= disagree(f"{method} network {network} {p}", part, c[p])
+            rows.append((method, network, p, part, c[p] * NS_PER_COUNT, statistics.median(s[1] for s in w), insns))
     n = sum(total_mix.values())
     top = sorted(total_mix.items(), key=lambda kv: -kv[1])[:12]
     print("instruction mix (all runs): " + ", ".join(f"{k} {100 * v / n:.1f}%" for k, v in top))
@@ -208,7 +264,7 @@ def main():
     size = subprocess.run(["arm-none-eabi-size", a.elf], capture_output=True, text=True).stdout.splitlines()[-1].split()
     print(f"bench image: flash {int(size[0]) + int(size[1])} bytes of 1048576, SRAM data + bss "
           f"{int(size[1]) + int(size[2])} bytes of 131072 (the product images: make firmware)")
-    return 1 if mismatch else 0
+    return 1 if print_parts(rows) or mismatch else 0
 
 
 if __name__ == "__main__":

@@ -56,10 +56,10 @@ $(FW_QEMU_IMAGE).elf: $(patsubst %.c,$(BUILD)/arm/%.o,$(filter-out %/main.c,$(FW
 	@mkdir -p $(@D)
 	$(FW_LINK)
 
-# make bench's image (tools/bench/image_bench.py): the planner period timed on the target
+# make bench's image (tools/bench/image_bench.py): the planner period and its parts timed on the target
 FW_BENCH_IMAGE := $(BUILD)/fw/kinsync-stm32f405-bench
 $(FW_BENCH_IMAGE).elf: $(patsubst %.c,$(BUILD)/arm/%.o,$(filter-out %/main.c,$(FW_COMMON_SRC)) \
-                         firmware/port/stm32f4/target/bench_main.c firmware/port/stm32f4/target/bus_slcan.c) $(FW_LIBS) $(FW_LD)
+                         $(addprefix firmware/port/stm32f4/target/,bench_main.c bench_parts.c bus_slcan.c)) $(FW_LIBS) $(FW_LD)
 	@mkdir -p $(@D)
 	$(FW_LINK)
 

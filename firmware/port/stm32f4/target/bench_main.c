@@ -1,31 +1,29 @@
 /* kinsync-stm32f405-bench: one planner period of dual_arm_13 (FK, Jacobians, network, DLS step,
- * limits) for each method and network setting, timed on the image itself. Run in QEMU with
- * -icount shift=0 (one instruction = 1 ns of virtual time, SysTick at 168 MHz of it) by
- * tools/bench/image_bench.py, which reads the lines below and the instruction trace between
- * ks_bench_begin and ks_bench_end. */
+ * limits) for each method and network setting, timed on the image itself, then each of its parts on
+ * its own (target/bench_parts.c). Run in QEMU with -icount shift=0 (one instruction = 1 ns of
+ * virtual time, SysTick at 168 MHz of it) by tools/bench/image_bench.py, which reads the lines below
+ * and the instruction trace between ks_bench_begin and ks_bench_end (bench.h). */
 #include <stdio.h>
 
+#include "bench.h"
 #include "board.h"
 #include "ks_kin.h"
 #include "ks_math.h"
 #include "ks_planner.h"
 #include "ks_robots.h"
-#include "ks_systick.h"
 #include "stack.h"
 
-#define SYSTICK ((ks_systick_regs *)0xE000E010u)
 #define FLASH_ACR ((volatile uint32_t *)0x40023C00u)
 #define STEPS 10
 #define WARMUP 3
-#define COUNTER_MASK 0xFFFFFFu
 
-/* markers for the trace: nothing but their addresses matters */
-void ks_bench_begin(void);
-void ks_bench_end(void);
 __attribute__((noinline)) void ks_bench_begin(void) { __asm volatile("" ::: "memory"); }
 __attribute__((noinline)) void ks_bench_end(void) { __asm volatile("" ::: "memory"); }
 
-static ks_planner pl;
+/* bench.h's parts, then the rest of the period: its count less theirs, period by period */
+static const char *const PART[BENCH_PARTS + 1] = {"fk", "jacobians", "dls", "limits", "rest"};
+
+static ks_planner pl, before;
 static ks_kin kin;
 
 static void say(const char *text) { ks_board_console(text, (unsigned)__builtin_strlen(text)); }
@@ -49,15 +47,29 @@ static void targets_at(const ks_model *m, int k, float dt, ks_target *tg)
     }
 }
 
-static uint32_t median(uint32_t *v, int n)
+static int32_t median(int32_t *v, int n)
 {
     for (int i = 1; i < n; i++)
         for (int j = i; j > 0 && v[j - 1] > v[j]; j--) {
-            uint32_t t = v[j];
+            int32_t t = v[j];
             v[j] = v[j - 1];
             v[j - 1] = t;
         }
     return v[n / 2];
+}
+
+/* one line: what, then min, median and max of its SysTick counts over the STEPS periods */
+static void report(const char *what, int32_t *v)
+{
+    int32_t lo = v[0], hi = v[0];
+    for (int i = 1; i < STEPS; i++) {
+        if (v[i] < lo) lo = v[i];
+        if (v[i] > hi) hi = v[i];
+    }
+    char line[160];
+    snprintf(line, sizeof line, "bench %s steps %d systick min %ld median %ld max %ld", what, STEPS, (long)lo,
+             (long)median(v, STEPS), (long)hi);
+    say(line);
 }
 
 static void run(const ks_model *m, ks_method method, bool network)
@@ -73,35 +85,42 @@ static void run(const ks_model *m, ks_method method, bool network)
     p.lambda = 1e-4f;
     p.dt = 0.01f;
     ks_status st = ks_planner_init(&pl, m, &p, theta);
-    uint32_t counts[STEPS];
+    int32_t period[STEPS], parts[BENCH_PARTS + 1][STEPS], part[BENCH_PARTS] = {0};
+    int exact = 1;
     ks_target tg[KS_MAX_EES];
     for (int k = 0; k < WARMUP + STEPS && st == KS_OK; k++) {
         targets_at(m, k, p.dt, tg);
-        if (k >= WARMUP) ks_bench_begin();
-        uint32_t c0 = SYSTICK->CVR;
-        st = ks_planner_step(&pl, theta, tg, cmd);
-        uint32_t c1 = SYSTICK->CVR;
-        if (k >= WARMUP) {
-            ks_bench_end();
-            counts[k - WARMUP] = (c0 - c1) & COUNTER_MASK; /* it counts down */
+        if (k < WARMUP) {
+            st = ks_planner_step(&pl, theta, tg, cmd);
+        } else {
+            int i = k - WARMUP;
+            before = pl;
+            uint32_t t = bench_start();
+            st = ks_planner_step(&pl, theta, tg, cmd);
+            period[i] = bench_stop(t);
+            if (st == KS_OK && bench_parts(&before, &pl, theta, tg, cmd, part) != 0) exact = 0;
+            parts[BENCH_PARTS][i] = period[i]; /* the rest: the period less its parts */
+            for (int q = 0; q < BENCH_PARTS; q++) {
+                parts[q][i] = part[q];
+                parts[BENCH_PARTS][i] -= part[q];
+            }
         }
         for (int j = 0; j < m->n_joints; j++) theta[j] = cmd[j]; /* ideal joints */
     }
-    char line[160];
-    if (st != KS_OK) {
-        snprintf(line, sizeof line, "bench %s network %s: planner %s", method ? "subbase" : "traditional",
-                 network ? "on" : "off", ks_status_str(st));
-    } else {
-        uint32_t lo = counts[0], hi = counts[0];
-        for (int i = 1; i < STEPS; i++) {
-            if (counts[i] < lo) lo = counts[i];
-            if (counts[i] > hi) hi = counts[i];
-        }
-        snprintf(line, sizeof line, "bench %s network %s steps %d systick min %lu median %lu max %lu",
-                 method ? "subbase" : "traditional", network ? "on" : "off", STEPS, (unsigned long)lo,
-                 (unsigned long)median(counts, STEPS), (unsigned long)hi);
+    char what[80];
+    int n = snprintf(what, sizeof what, "%s network %s", method ? "subbase" : "traditional", network ? "on" : "off");
+    if (st != KS_OK || !exact) {
+        char line[160];
+        snprintf(line, sizeof line, "bench %s stopped (%s)", what,
+                 st != KS_OK ? ks_status_str(st) : "a part's output differs from the planner's");
+        say(line);
+        return;
     }
-    say(line);
+    report(what, period);
+    for (int q = 0; q <= BENCH_PARTS; q++) {
+        snprintf(what + n, sizeof what - (size_t)n, " part %s", PART[q]);
+        report(what, parts[q]);
+    }
 }
 
 int main(void)
@@ -109,10 +128,10 @@ int main(void)
     ks_clocks clk = ks_rcc_clock_init(KS_RCC, FLASH_ACR, 8000000u, 0);
     ks_board_console_start(&clk);
     const ks_model *m = ks_robot_find("dual_arm_13");
-    SYSTICK->CSR = 0;
-    SYSTICK->RVR = COUNTER_MASK; /* free-running, no interrupt: only read */
-    SYSTICK->CVR = 0;
-    SYSTICK->CSR = 5u;           /* processor clock, enabled */
+    BENCH_SYSTICK->CSR = 0;
+    BENCH_SYSTICK->RVR = BENCH_COUNTER_MASK; /* free-running, no interrupt: only read */
+    BENCH_SYSTICK->CVR = 0;
+    BENCH_SYSTICK->CSR = 5u;                 /* processor clock, enabled */
     say("bench dual_arm_13 one planner period, SysTick counts at the CPU clock");
     run(m, KS_METHOD_TRADITIONAL, false);
     run(m, KS_METHOD_TRADITIONAL, true);
