@@ -17,7 +17,7 @@ VFLAGS_tsan := -O1 -g -fsanitize=thread -fno-omit-frame-pointer
 VARIANTS := rel san tsan
 
 DEPS_STAMP := $(BUILD)/.deps.stamp
-$(DEPS_STAMP): tools/deps/install.sh tools/deps/debian-packages.txt tools/deps/python-requirements.txt tools/hil/fetch-kernel.sh
+$(DEPS_STAMP): tools/deps/install.sh tools/deps/venv.sh tools/deps/debian-packages.txt tools/deps/python-requirements.txt tools/hil/fetch-kernel.sh
 	tools/deps/install.sh
 	@mkdir -p $(@D) && touch $@
 
