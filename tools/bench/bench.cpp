@@ -1,8 +1,6 @@
 // make bench: median time of one planner period per robot and combination, and, in the same run,
 // the traditional DLS step built on Orocos KDL (TreeFkSolverPos + TreeJntToJacSolver + Eigen LDLT,
 // double) as the baseline. Repetitions of ours and KDL's are interleaved so machine noise hits both.
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -15,7 +13,7 @@
 #include <kdl/treefksolverpos_recursive.hpp>
 #include <kdl/treejnttojacsolver.hpp>
 
-#include "scenarios.hpp"
+#include "period_timing.hpp"
 #include "urdf_kdl.hpp"
 
 extern "C" {
@@ -24,49 +22,7 @@ extern "C" {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-constexpr int kPeriods = 2000;  // planner periods per repetition
-constexpr int kReps = 15;       // repetitions; the median is reported
-
-double median(std::vector<double> v)
-{
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
-
-// Targets of every period, computed once so neither timing includes them.
-std::vector<std::vector<ks_target>> targets_of(const ks::Scenario &sc, int n_ees)
-{
-    std::vector<std::vector<ks_target>> all(kPeriods, std::vector<ks_target>(n_ees));
-    double dt = sc.params.dt;
-    for (int k = 0; k < kPeriods; k++)
-        for (int i = 0; i < n_ees; i++) {
-            for (int which = 0; which < 2; which++) {
-                Eigen::Isometry3d f = sc.task.target(i, (k + which) * dt);
-                Eigen::Vector3d rv = ks::rotvec_of(f.linear());
-                ks_pose &p = which ? all[k][i].next : all[k][i].now;
-                for (int c = 0; c < 3; c++) {
-                    p.p[c] = static_cast<float>(f.translation()[c]);
-                    p.rv[c] = static_cast<float>(rv[c]);
-                }
-            }
-        }
-    return all;
-}
-
-// ns per period of ks_planner_step with ideal joints (the command is the next feedback).
-double time_ours(const ks_model *m, const ks_params &p, const std::vector<float> &start,
-                 const std::vector<std::vector<ks_target>> &tg, ks_planner *pl)
-{
-    std::vector<float> q = start, cmd(m->n_joints);
-    ks_planner_init(pl, m, &p, q.data());
-    auto t0 = Clock::now();
-    for (int k = 0; k < kPeriods; k++) {
-        ks_planner_step(pl, q.data(), tg[k].data(), cmd.data());
-        q.swap(cmd);
-    }
-    return std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / kPeriods;
-}
+using namespace ks_bench;
 
 // The traditional step on KDL: FK and Jacobian of every EE, errors as KDL twists, weighted rows
 // stacked, dtheta = J^T (J J^T + lambda I)^-1 vbar with Eigen's LDLT, integrated (no limits, no network).
@@ -121,14 +77,10 @@ double time_kdl(KdlPlanner &kp, const std::vector<float> &start, const std::vect
 {
     KDL::JntArray q(kp.rt.m->n_joints);
     for (int j = 0; j < kp.rt.m->n_joints; j++) q(kp.rt.q_nr[j]) = start[j];
-    auto t0 = Clock::now();
-    for (int k = 0; k < kPeriods; k++) kp.step(q, tg[k]);
-    return std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / kPeriods;
+    return time_steps(kp, q, tg);
 }
 
-}  // namespace
-
-int main()
+int bench()
 {
     std::printf("kinsync bench: one planner period (FK, Jacobians, network, DLS step, limits), median of %d "
                 "repetitions x %d periods\n\n",
@@ -136,9 +88,7 @@ int main()
     std::printf("%-13s %-20s %12s %12s %8s\n", "robot", "combination", "ours ns", "KDL ns", "ours/KDL");
     auto pl = std::make_unique<ks_planner>();
     for (const char *scenario : {"three_arm_reach", "carry"}) {
-        ks::Scenario sc;
-        for (const auto &s : ks::paper_scenarios())
-            if (s.name == scenario) sc = s;
+        ks::Scenario sc = paper_scenario(scenario);
         const ks_model *m = ks_robot_find(sc.robot.c_str());
         ks_kdl::RobotTree rt;
         std::string why;
@@ -167,6 +117,10 @@ int main()
     }
     std::printf("\nKDL: the traditional step (network off) on TreeFkSolverPos_recursive + TreeJntToJacSolver per EE "
                 "and an Eigen LDLT solve of (J J^T + lambda I), double, no limits.\n"
-                "Ours: float, with limits; host build -O2. Tasks: three_arm_15 static reach, dual_arm_13 carry.\n");
+                "%s", kOursNote);
     return 0;
 }
+
+}  // namespace
+
+int main() { return ks_bench::run_bench("bench", bench); }

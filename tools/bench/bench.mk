@@ -1,7 +1,7 @@
 # tools/bench: make bench prints planner period timings, ours against a KDL baseline, then the
 # period's instructions and estimated cycles on the STM32F405 image in QEMU (image_bench.py), then
 # kinsync-vision's latency and accuracy on the synthetic camera (vision_bench.cpp).
-BENCH_SRC := tools/bench/bench.cpp tools/sim/scenarios.cpp $(TASK_SRC) $(KDLREF_SRC)
+BENCH_SRC := tools/bench/bench.cpp tools/bench/period_timing.cpp tools/sim/scenarios.cpp $(TASK_SRC) $(KDLREF_SRC)
 BENCH := $(BUILD)/rel/tools/bench/kinsync-bench
 
 $(BUILD)/rel/tools/bench/%.o: INCLUDES += -Ihost/common -Itools/sim
