@@ -54,6 +54,7 @@ include tools/lcmrec/lcmrec.mk
 include tools/buscheck/buscheck.mk
 include tools/kdlref/kdlref.mk
 include tools/dlsstudy/dlsstudy.mk
+include tools/pinbench/pinbench.mk
 include tools/bench/bench.mk
 include tools/jointsim/jointsim.mk
 include tools/hil/hil.mk

@@ -1,4 +1,5 @@
-# tools/bench: make bench prints planner period timings, ours against a KDL baseline, then the
+# tools/bench: make bench prints planner period timings, ours against a KDL baseline, then ours against
+# the same step on Pinocchio (tools/pinbench: kinsync-bench-pinocchio, its own process), then the
 # period's instructions and estimated cycles on the STM32F405 image in QEMU (image_bench.py), then
 # kinsync-vision's latency and accuracy on the synthetic camera (vision_bench.cpp).
 BENCH_SRC := tools/bench/bench.cpp tools/bench/period_timing.cpp tools/sim/scenarios.cpp $(TASK_SRC) $(KDLREF_SRC)
@@ -16,8 +17,10 @@ $(VISION_BENCH): $(call objs,rel,tools/bench/vision_bench.cpp $(VISION_LIB_SRC))
 	$(CXX) -o $@ $^ $(OPENCV_LIBS) -lm
 
 .PHONY: bench
-bench: $(BENCH) $(FW_BENCH_IMAGE).elf $(VISION_BENCH)
+bench: $(BENCH) $(PIN_BENCH) $(FW_BENCH_IMAGE).elf $(VISION_BENCH)
 	$(BENCH)
+	@echo
+	$(PIN_BENCH)
 	@echo
 	tools/bench/image_bench.py $(FW_BENCH_IMAGE).elf
 	@echo
