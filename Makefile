@@ -17,7 +17,7 @@ VFLAGS_tsan := -O1 -g -fsanitize=thread -fno-omit-frame-pointer
 VARIANTS := rel san tsan
 
 DEPS_STAMP := $(BUILD)/.deps.stamp
-$(DEPS_STAMP): tools/deps/install.sh tools/deps/debian-packages.txt tools/deps/python-requirements.txt tools/hil/fetch-kernel.sh
+$(DEPS_STAMP): tools/deps/install.sh tools/deps/venv.sh tools/deps/debian-packages.txt tools/deps/python-requirements.txt tools/hil/fetch-kernel.sh
 	tools/deps/install.sh
 	@mkdir -p $(@D) && touch $@
 
@@ -54,6 +54,7 @@ include tools/lcmrec/lcmrec.mk
 include tools/buscheck/buscheck.mk
 include tools/kdlref/kdlref.mk
 include tools/dlsstudy/dlsstudy.mk
+include tools/pinbench/pinbench.mk
 include tools/bench/bench.mk
 include tools/jointsim/jointsim.mk
 include tools/hil/hil.mk
