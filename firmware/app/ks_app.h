@@ -1,4 +1,4 @@
-/* The firmware control loop shared by every port (DESIGN.md sections 3, 4, 8):
+/* The firmware control loop shared by every port (docs/firmware.md):
  * BOOT -> CONFIGURE (SDO) -> ENABLE -> READY -> RUN <-> HOLD, FAULT; one planner period per SYNC.
  * A port calls ks_app_period at each period start, ks_app_on_frame for every received frame and
  * ks_app_poll whenever ks_app_next_wakeup says; the app sends through the ks_can_tx it was given.

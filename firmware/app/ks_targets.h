@@ -1,4 +1,4 @@
-/* EE targets at the SYNC instant from the latest object poses (DESIGN.md section 3 step 3):
+/* EE targets at the SYNC instant from the latest object poses (docs/firmware.md, "Targets"):
  * each EE follows one object frame through a grasp offset (paper eq. 1). */
 #ifndef KS_TARGETS_H
 #define KS_TARGETS_H

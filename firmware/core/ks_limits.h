@@ -1,4 +1,4 @@
-/* Joint limits on a planned step (DESIGN.md section 3 step 9). */
+/* Joint limits on a planned step (docs/planner.md, "One period" step 10). */
 #ifndef KS_LIMITS_H
 #define KS_LIMITS_H
 

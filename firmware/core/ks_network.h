@@ -1,4 +1,4 @@
-/* The self-organizing competitive network (paper eqs 19-29, DESIGN.md section 3 step 6):
+/* The self-organizing competitive network (paper eqs 19-29, docs/planner.md "One period" step 6):
  * per period, the EEs whose velocity error exceeds the smallest one get their gain raised. */
 #ifndef KS_NETWORK_H
 #define KS_NETWORK_H

@@ -1,4 +1,4 @@
-/* The per-period planner of DESIGN.md section 3: FK, errors, competitive network,
+/* The per-period planner of docs/planner.md: FK, errors, competitive network,
  * Jacobians, traditional or sub-base DLS step, integration and joint limits.
  * Pure C11, float only, no allocation: every buffer lives in ks_planner. */
 #ifndef KS_PLANNER_H

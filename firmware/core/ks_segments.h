@@ -1,4 +1,4 @@
-/* Sub-base segments: the kinematic tree split at its branch points (DESIGN.md section 3). */
+/* Sub-base segments: the kinematic tree split at its branch points (docs/planner.md). */
 #ifndef KS_SEGMENTS_H
 #define KS_SEGMENTS_H
 

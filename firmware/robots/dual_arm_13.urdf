@@ -4,7 +4,7 @@
      Sources of the numbers:
      - Table 4, standard DH: T_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i) with d_i = 0 and
        a_i = h_i: h1 = 42, h2 = 84, h3 = 84, h4 = 84, h5 = 78, h6 = 71, h7 = 71 mm (Table 4
-       prints "h_7" in row 6: it is h6 = 71, DESIGN.md section 3), written here in meters.
+       prints "h_7" in row 6: it is h6 = 71, docs/planner.md, "The paper, as read here"), written here in meters.
        alpha_i, left arm:  0, pi/2, -pi/2, pi/2, -pi/2, pi/2, 0
        alpha_i, right arm: pi, pi/2, -pi/2, pi/2, -pi/2, pi/2, 0 (the right arm's first alpha is pi)
        The beta_i column of Table 4 is all zero and unused.

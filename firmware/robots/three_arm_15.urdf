@@ -4,8 +4,8 @@
      Sources of the numbers:
      - Link lengths l1..l15: Table 1. l1 = 1.18, all others 0.88. Table 1 prints l7, l11,
        l15 = 57.85 m: typos (the targets of Sec. 4 would be unreachable), 0.88 used, as in
-       DESIGN.md section 3 "Resolved ambiguities".
-     - Topology (Figure 6 is missing from the text, DESIGN.md section 3): a serial trunk of 3
+       docs/planner.md "The paper, as read here".
+     - Topology (Figure 6 is missing from the text, docs/planner.md): a serial trunk of 3
        revolute joints j1..j3 (links l1..l3); its tip, the sub-base, carries three planar arms
        of 4 revolute joints each: arm 1 = j4..j7 (l4..l7), arm 2 = j8..j11 (l8..l11),
        arm 3 = j12..j15 (l12..l15). Joint ji is the paper's theta_i.

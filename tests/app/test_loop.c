@@ -1,5 +1,5 @@
 /* The app loop end to end on an in-memory bus: configuration, enable, the reach to a grasp, and each
- * fault path of DESIGN.md section 8 (silent drive, lost heartbeat, drive fault, EMCY, stale target,
+ * fault path of docs/firmware.md ("Hold and fault reasons") (silent drive, lost heartbeat, drive fault, EMCY, stale target,
  * malformed frames), with simulated CiA 402 drives. */
 #include <math.h>
 #include <setjmp.h>
