@@ -96,7 +96,7 @@ VecF dls_cholesky_cols(const MatF &j, const VecF &v, float lambda, int refine)
     return x;
 }
 
-VecF dls_qr(const MatF &j, const VecF &v, float lambda, bool pivot, int refine)
+VecF dls_qr_pivoted(const MatF &j, const VecF &v, float lambda)
 {
     const int m = (int)j.rows(), n = (int)j.cols(), rows = m + n;
     MatF a(rows, n);
@@ -105,10 +105,10 @@ VecF dls_qr(const MatF &j, const VecF &v, float lambda, bool pivot, int refine)
     b.head(m) = v;
     a.bottomRows(n).setZero();
     for (int i = 0; i < n; i++) a(m + i, i) = std::sqrt(lambda);
-    // pivot: rows by decreasing max norm and column pivoting (Cox and Higham: row-wise backward stable)
+    // rows by decreasing max norm and column pivoting (Cox and Higham: row-wise backward stable)
     std::vector<int> order(rows);
     for (int i = 0; i < rows; i++) order[i] = i;
-    if (pivot) std::stable_sort(order.begin(), order.end(), [&](int p, int q) {
+    std::stable_sort(order.begin(), order.end(), [&](int p, int q) {
         return a.row(p).cwiseAbs().maxCoeff() > a.row(q).cwiseAbs().maxCoeff();
     });
     MatF as(rows, n);
@@ -122,7 +122,7 @@ VecF dls_qr(const MatF &j, const VecF &v, float lambda, bool pivot, int refine)
     for (int k = 0; k < n; k++) {
         int best = k;
         float bestn = -1.0f;
-        for (int c = k; c < (pivot ? n : k + 1); c++) {
+        for (int c = k; c < n; c++) {
             float s = 0.0f;
             for (int i = k; i < rows; i++) s += as(i, c) * as(i, c);
             if (s > bestn) { bestn = s; best = c; }
@@ -161,24 +161,6 @@ VecF dls_qr(const MatF &j, const VecF &v, float lambda, bool pivot, int refine)
         z(k) = s / as(k, k);
     }
     for (int c = 0; c < n; c++) x(perm[c]) = z(c);
-    // corrected semi-normal equations (Bjorck): x += (A^T A)^-1 A^T r through R^T R, r from J itself, in float
-    const MatF jt = j.transpose();
-    for (int step = 0; step < refine; step++) {
-        const VecF g = mul(jt, VecF(v - mul(j, x))) - lambda * x;
-        VecF w(n);
-        for (int c = 0; c < n; c++) w(c) = g(perm[c]);
-        for (int k = 0; k < n; k++) {  // R^T w' = w
-            float t = w(k);
-            for (int i = 0; i < k; i++) t -= as(i, k) * w(i);
-            w(k) = t / as(k, k);
-        }
-        for (int k = n - 1; k >= 0; k--) {  // R d = w'
-            float t = w(k);
-            for (int c = k + 1; c < n; c++) t -= as(k, c) * w(c);
-            w(k) = t / as(k, k);
-        }
-        for (int c = 0; c < n; c++) x(perm[c]) += w(c);
-    }
     return x;
 }
 

@@ -9,9 +9,9 @@ namespace ks {
 using MatF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using VecF = Eigen::VectorXf;
 
-// Householder QR of [J; sqrt(lambda) I] (pivot: rows sorted by decreasing norm, columns pivoted), then
-// `refine` steps of the corrected semi-normal equations; no pivot, no refinement: the solver before issue 12
-VecF dls_qr(const MatF &j, const VecF &v, float lambda, bool pivot, int refine);
+// Householder QR of [J; sqrt(lambda) I] with rows sorted by decreasing norm and columns pivoted (the
+// unpivoted QR is ks_dls_solve's factor; its numbers alone are in docs/planner.md, measured before the switch)
+VecF dls_qr_pivoted(const MatF &j, const VecF &v, float lambda);
 // Cholesky of J J^T + lambda I (m x m), x = J^T y; `refine` steps of refinement on the residual from J
 VecF dls_cholesky_rows(const MatF &j, const VecF &v, float lambda, int refine);
 // Cholesky of J^T J + lambda I (n x n); same refinement

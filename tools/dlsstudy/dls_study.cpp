@@ -42,9 +42,7 @@ struct Candidate {
 
 const Candidate kCandidates[] = {
     {"ks_dls_solve", shipped},
-    {"QR (before)", [](const ks::MatF &j, const ks::VecF &v, float l) { return ks::dls_qr(j, v, l, false, 0); }},
-    {"QR + 1 float CSNE", [](const ks::MatF &j, const ks::VecF &v, float l) { return ks::dls_qr(j, v, l, false, 1); }},
-    {"QR sorted, pivoted", [](const ks::MatF &j, const ks::VecF &v, float l) { return ks::dls_qr(j, v, l, true, 0); }},
+    {"QR sorted, pivoted", ks::dls_qr_pivoted},
     {"chol JJ^T", [](const ks::MatF &j, const ks::VecF &v, float l) { return ks::dls_cholesky_rows(j, v, l, 0); }},
     {"chol J^TJ", [](const ks::MatF &j, const ks::VecF &v, float l) { return ks::dls_cholesky_cols(j, v, l, 0); }},
     {"chol smaller", [](const ks::MatF &j, const ks::VecF &v, float l) { return ks::dls_cholesky_smaller(j, v, l, 0); }},
