@@ -31,6 +31,15 @@ typedef struct {
     ks_frame offset;      /* parent joint frame -> end-effector frame */
 } ks_ee;
 
+struct ks_kin; /* ks_kin.h */
+
+/* A robot's kinematics specialised by urdfgen (straight-line code in build/gen): the results of ks_fk and
+ * ks_task_jacobian (ks_kin.h) on its own model, to float rounding. */
+typedef struct {
+    void (*fk)(const float *theta, struct ks_kin *k);
+    void (*task_jacobian)(const struct ks_kin *k, float inv_len, float jw[][KS_MAX_JOINTS]);
+} ks_kin_ops;
+
 typedef struct {
     const char *name;
     uint8_t n_joints;
@@ -40,6 +49,7 @@ typedef struct {
     ks_ee ees[KS_MAX_EES];
     const char *joint_names[KS_MAX_JOINTS];
     const char *ee_names[KS_MAX_EES];
+    const ks_kin_ops *kin; /* specialised kinematics, NULL: the generic ones (a copy whose geometry is edited must clear it) */
 } ks_model;
 
 #endif

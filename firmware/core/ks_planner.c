@@ -1,15 +1,10 @@
 #include "ks_planner.h"
 
 #include <math.h>
+#include <string.h>
 
 #include "ks_limits.h"
 #include "ks_math.h"
-
-/* Task rows of the 6D (vx vy vz wx wy wz) quantities: planar robots keep x, y and rotation about z. */
-static const uint8_t ROWS_PLANAR[3] = {0, 1, 5};
-static const uint8_t ROWS_SPATIAL[6] = {0, 1, 2, 3, 4, 5};
-
-static const uint8_t *task_rows(const ks_model *m) { return m->task_dim == 3 ? ROWS_PLANAR : ROWS_SPATIAL; }
 
 /* Weight of 6D row r: positions are divided by the characteristic length. */
 static float row_weight(const ks_planner *pl, int r) { return r < 3 ? 1.0f / pl->params.char_length : 1.0f; }
@@ -32,7 +27,7 @@ static void pose_to_frame(const ks_pose *p, ks_frame *f)
 /* Weighted task-space vector (task_dim values) of a 6D SI quantity, scaled by k. */
 static void weigh(const ks_planner *pl, const float *d6, float k, float *out)
 {
-    const uint8_t *rows = task_rows(pl->model);
+    const uint8_t *rows = ks_task_rows(pl->model);
     for (int r = 0; r < pl->model->task_dim; r++) out[r] = k * row_weight(pl, rows[r]) * d6[rows[r]];
 }
 
@@ -89,6 +84,7 @@ ks_status ks_planner_init(ks_planner *pl, const ks_model *model, const ks_params
     if (!ks_all_finite(theta, model->n_joints)) return KS_ERR_FEEDBACK_NONFINITE;
     pl->model = model;
     pl->params = *params;
+    memset(pl->jw, 0, sizeof pl->jw); /* the entries of joints not upstream of an EE stay 0 */
     ks_planner_reset(pl, theta);
     return KS_OK;
 }
@@ -126,13 +122,6 @@ static int targets_finite(const ks_target *t, int n)
     return 1;
 }
 
-/* Weighted Jacobian entry of EE i, task row r, joint j. */
-static float wjac(const ks_planner *pl, int i, int r, int j)
-{
-    int row = task_rows(pl->model)[r];
-    return row_weight(pl, row) * pl->jac[i][row][j];
-}
-
 /* Traditional method: one DLS over the stacked Jacobian of all EEs. */
 static int step_traditional(ks_planner *pl, float vbar[][6], float *dtheta)
 {
@@ -140,7 +129,7 @@ static int step_traditional(ks_planner *pl, float vbar[][6], float *dtheta)
     int b = m->task_dim;
     for (int i = 0; i < m->n_ees; i++)
         for (int r = 0; r < b; r++) {
-            for (int j = 0; j < m->n_joints; j++) pl->dls.a[i * b + r][j] = wjac(pl, i, r, j);
+            for (int j = 0; j < m->n_joints; j++) pl->dls.a[i * b + r][j] = pl->jw[i * b + r][j];
             pl->dls.b[i * b + r] = vbar[i][r];
         }
     return ks_dls_solve(&pl->dls, m->n_ees * b, m->n_joints, pl->params.lambda, dtheta);
@@ -161,7 +150,7 @@ static int step_subbase(ks_planner *pl, float vhat[][6], float vbar[][6], float 
             pl->dls.b[r] = 0.0f;
             for (int i = 0; i < m->n_ees; i++) {
                 if (!(sg->ee_mask & (1u << i))) continue;
-                for (int c = 0; c < sg->n_joints; c++) pl->dls.a[r][c] += wjac(pl, i, r, sg->joints[c]);
+                for (int c = 0; c < sg->n_joints; c++) pl->dls.a[r][c] += pl->jw[i * b + r][sg->joints[c]];
                 pl->dls.b[r] += (sg->n_ees > 1) ? task_gain * vhat[i][r] : vbar[i][r];
             }
         }
@@ -181,7 +170,7 @@ ks_status ks_planner_step(ks_planner *pl, const float *theta, const ks_target *t
     if (!ks_all_finite(theta, n)) return hold(pl, theta_cmd, KS_ERR_FEEDBACK_NONFINITE);
     if (!targets_finite(targets, ne)) return hold(pl, theta_cmd, KS_ERR_TARGET_NONFINITE);
 
-    ks_fk(m, theta, &pl->kin);
+    ks_kin_fk(m, theta, &pl->kin);
     float e[KS_MAX_EES][6], dt_task[KS_MAX_EES][6], w[KS_MAX_EES];
     for (int i = 0; i < ne; i++) {
         const ks_frame *s = &pl->kin.ee[i];
@@ -223,8 +212,8 @@ ks_status ks_planner_step(ks_planner *pl, const float *theta, const ks_target *t
             vhat[i][k] = pr->mu * rep->gain[i] * e[i][k]; /* eq 28 */
             vbar[i][k] = vhat[i][k] + dt_task[i][k];      /* eq 29 */
         }
-        ks_jacobian(m, &pl->kin, i, pl->jac[i]);
     }
+    ks_kin_task_jacobian(m, &pl->kin, 1.0f / pr->char_length, pl->jw);
 
     float dtheta[KS_MAX_JOINTS];
     int rc = (pr->method == KS_METHOD_TRADITIONAL) ? step_traditional(pl, vbar, dtheta)

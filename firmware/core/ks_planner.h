@@ -68,7 +68,7 @@ typedef struct {
     ks_report report;
     /* scratch for one period */
     ks_kin kin;
-    float jac[KS_MAX_EES][6][KS_MAX_JOINTS];
+    float jw[6 * KS_MAX_EES][KS_MAX_JOINTS]; /* weighted stacked task Jacobian (ks_task_jacobian), zeroed at init */
     ks_dls_work dls;
 } ks_planner;
 

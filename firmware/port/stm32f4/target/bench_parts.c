@@ -1,5 +1,6 @@
 /* The parts of one planner period (bench.h), each re-run on its own with what that period's
- * ks_planner_step used: ks_fk on its theta, ks_jacobian of every EE on its FK, ks_dls_solve on the
+ * ks_planner_step used: the model's FK (ks_kin_fk: the specialised one) on its theta, its weighted task
+ * Jacobian (ks_kin_task_jacobian) on that FK, ks_dls_solve on the
  * systems it solved, ks_limit_step on its previous command and carry and the step those solves give.
  * Each output is compared with the planner's, bit for bit. */
 #include <string.h>
@@ -17,7 +18,7 @@ typedef struct {
 } dls_system;
 
 static ks_kin kin;
-static float jac[KS_MAX_EES][6][KS_MAX_JOINTS];
+static float jw[6 * KS_MAX_EES][KS_MAX_JOINTS]; /* one model: where no joint is upstream it stays 0, as the planner's */
 static ks_planner trial;
 static dls_system sys[SYSTEMS];
 
@@ -52,14 +53,14 @@ int bench_parts(const ks_planner *before, const ks_planner *after, const float *
     const size_t joints = (size_t)m->n_joints * sizeof(float);
     int same = 1;
     uint32_t t = bench_start();
-    ks_fk(m, theta, &kin);
+    ks_kin_fk(m, theta, &kin);
     counts[BENCH_FK] = bench_stop(t);
     same &= !memcmp(&kin, &after->kin, sizeof kin);
 
     t = bench_start();
-    for (int i = 0; i < m->n_ees; i++) ks_jacobian(m, &after->kin, i, jac[i]);
+    ks_kin_task_jacobian(m, &after->kin, 1.0f / after->params.char_length, jw);
     counts[BENCH_JACOBIANS] = bench_stop(t);
-    same &= !memcmp(jac, after->jac, (size_t)m->n_ees * sizeof jac[0]);
+    same &= !memcmp(jw, after->jw, (size_t)(m->n_ees * m->task_dim) * sizeof jw[0]);
 
     int n = systems(before, after, theta, tg), rc = 0;
     if (n < 0) return -1;
