@@ -1,4 +1,5 @@
-/* FK and geometric Jacobians of the float core (ks_fk, ks_jacobian) against Orocos KDL in double.
+/* FK and geometric Jacobians of the float core against Orocos KDL in double: the generic path (ks_fk,
+ * ks_jacobian) and the robot's specialised one (ks_model.kin: fk, task_jacobian with L = 1).
  * The KDL::Tree is built inside the test from the same URDF file (urdfdom parser, own
  * urdf -> KDL conversion, no kdl_parser), so the only shared input is the URDF text. */
 #include <cmath>
@@ -7,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -34,9 +36,17 @@ const double TOL = 1e-5;    /* m, rad, and m/rad | 1 for the Jacobian entries */
 
 /* Outcome of one robot's comparison. Plain data: the C++ work runs in functions that return before
  * any cmocka assertion, because a failing assertion longjmps and would skip C++ destructors. */
+enum { GENERIC, SPECIALISED, PATHS };
+const char *const PATH_NAME[PATHS] = {"generic", "specialised"};
+
+/* vs KDL: position (m), rotation (rad), Jacobian linear / angular rows */
+struct Errors {
+    double max_p, max_r, max_jv, max_jw;
+};
+
 struct Outcome {
     char why[400];    /* empty when every step worked */
-    double max_p, max_r, max_jv, max_jw; /* vs KDL: position (m), rotation (rad), Jacobian linear / angular rows */
+    Errors path[PATHS];
     double conv_fd, conv_base_ref;       /* KDL convention check, see check_kdl_convention */
 };
 
@@ -123,8 +133,13 @@ bool compare_robot(const char *name, uint64_t seed, Outcome &out)
     const int n = fx.m->n_joints;
     ks_test_rng g = {seed};
     float theta[KS_MAX_JOINTS];
-    static ks_kin k; /* large: keep it off the stack */
+    static ks_kin k[PATHS]; /* large: keep them off the stack */
     float jac[6][KS_MAX_JOINTS];
+    static float jw[6 * KS_MAX_EES][KS_MAX_JOINTS];
+    memset(jw, 0, sizeof jw); /* where no joint is upstream it stays 0 */
+    REQUIRE(out, fx.m->kin != nullptr, "%s has no specialised kinematics", name);
+    const uint8_t *rows = ks_task_rows(fx.m);
+    const int b = fx.m->task_dim;
     for (int c = 0; c < N_CONFIGS; c++) {
         KDL::JntArray q(n);
         random_config(fx, &g, theta, q);
@@ -133,32 +148,38 @@ bool compare_robot(const char *name, uint64_t seed, Outcome &out)
                 theta[j] = c == 0 ? 0.0f : c == 1 ? fx.m->joints[j].lower : fx.m->joints[j].upper;
                 q(fx.q_nr[j]) = (double)theta[j];
             }
-        ks_fk(fx.m, theta, &k);
+        ks_fk(fx.m, theta, &k[GENERIC]);
+        fx.m->kin->fk(theta, &k[SPECIALISED]);
+        fx.m->kin->task_jacobian(&k[SPECIALISED], 1.0f, jw);
         for (int i = 0; i < fx.m->n_ees; i++) {
             KDL::Frame f;
             KDL::Jacobian jk(n);
             REQUIRE(out, fk.JntToCart(q, f, fx.ee_seg[i]) >= 0 && jacs.JntToJac(q, jk, fx.ee_seg[i]) >= 0,
                     "KDL solver failed");
-            ks_jacobian(fx.m, &k, i, jac);
-
-            const ks_frame &e = k.ee[i];
-            double dp = 0.0, rk[9], rr[9];
-            for (int a = 0; a < 3; a++) {
-                const double d = (double)e.p[a] - f.p(a);
-                dp += d * d;
-                for (int b = 0; b < 3; b++) {
-                    rk[3 * a + b] = (double)e.r[3 * a + b];
-                    rr[3 * a + b] = f.M(a, b);
+            ks_jacobian(fx.m, &k[GENERIC], i, jac);
+            for (int path = 0; path < PATHS; path++) {
+                Errors &er = out.path[path];
+                const ks_frame &e = k[path].ee[i];
+                double dp = 0.0, rk[9], rr[9];
+                for (int a = 0; a < 3; a++) {
+                    const double d = (double)e.p[a] - f.p(a);
+                    dp += d * d;
+                    for (int c = 0; c < 3; c++) {
+                        rk[3 * a + c] = (double)e.r[3 * a + c];
+                        rr[3 * a + c] = f.M(a, c);
+                    }
                 }
+                er.max_p = std::fmax(er.max_p, std::sqrt(dp));
+                er.max_r = std::fmax(er.max_r, ks_test_rot_dist(rk, rr));
+                for (int j = 0; j < n; j++)
+                    for (int r = 0; r < (path == GENERIC ? 6 : b); r++) {
+                        const int row = path == GENERIC ? r : rows[r];
+                        const float got = path == GENERIC ? jac[r][j] : jw[i * b + r][j];
+                        const double d = std::fabs((double)got - jk(row, fx.q_nr[j]));
+                        double &worst = row < 3 ? er.max_jv : er.max_jw;
+                        worst = std::fmax(worst, d);
+                    }
             }
-            out.max_p = std::fmax(out.max_p, std::sqrt(dp));
-            out.max_r = std::fmax(out.max_r, ks_test_rot_dist(rk, rr));
-            for (int j = 0; j < n; j++)
-                for (int r = 0; r < 6; r++) {
-                    const double d = std::fabs((double)jac[r][j] - jk(r, fx.q_nr[j]));
-                    double &worst = r < 3 ? out.max_jv : out.max_jw;
-                    worst = std::fmax(worst, d);
-                }
         }
     }
     return true;
@@ -172,15 +193,20 @@ void check_robot(const char *name, uint64_t seed)
     printf("  KDL convention (%s): |J_kdl - FD of KDL fk| <= %.2e with the EE origin as reference point; "
            "referred to the base origin it would be off by >= %.2e\n",
            name, out.conv_fd, out.conv_base_ref);
-    printf("  %s: %d configs (zero, limits, random), every EE, vs KDL: max |dp| = %.3e m, max rotation error = %.3e rad, "
-           "max |dJ| linear rows = %.3e m/rad, angular rows = %.3e (tolerance %.0e)\n",
-           name, N_CONFIGS, out.max_p, out.max_r, out.max_jv, out.max_jw, TOL);
+    for (int path = 0; path < PATHS; path++) {
+        const Errors &er = out.path[path];
+        printf("  %s, %s: %d configs (zero, limits, random), every EE, vs KDL: max |dp| = %.3e m, max rotation error = "
+               "%.3e rad, max |dJ| linear rows = %.3e m/rad, angular rows = %.3e (tolerance %.0e)\n",
+               name, PATH_NAME[path], N_CONFIGS, er.max_p, er.max_r, er.max_jv, er.max_jw, TOL);
+    }
     assert_true(out.conv_fd < 1e-7);
     assert_true(out.conv_base_ref > 1e-3);
-    assert_true(out.max_p <= TOL);
-    assert_true(out.max_r <= TOL);
-    assert_true(out.max_jv <= TOL);
-    assert_true(out.max_jw <= TOL);
+    for (const Errors &er : out.path) {
+        assert_true(er.max_p <= TOL);
+        assert_true(er.max_r <= TOL);
+        assert_true(er.max_jv <= TOL);
+        assert_true(er.max_jw <= TOL);
+    }
 }
 
 void test_three_arm_15(void **state)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # tools/urdfgen: error messages on bad URDF, hostile input (deep nesting, long attributes, odd axes,
 # an OUT.c that cannot be written), and generated C on good URDF (compiles with the firmware
-# warnings, right tree, task_dim, EE poses, agreement with the paper's kinematics).
+# warnings, right tree, task_dim, EE poses, agreement with the paper's kinematics, specialised
+# kinematics equal to the generic ones).
 # Usage: tests/urdfgen/test_urdfgen.sh [URDFGEN]   (default: ${BUILD:-build}/rel/tools/urdfgen/urdfgen)
 set -u
 cd "$(dirname "$0")/../.." || exit 1
@@ -245,6 +246,12 @@ expect_model good_mixed "ee tool parent 1 p 0.000000 0.600000 0.700000 rotvec 0.
 expect_model good_planar "task_dim 3" "parents -1 0" "axis j1 0.000000 0.000000 -1.000000" \
   "axis j2 0.707107 0.707107 0.000000" "ee tip parent 1 p 1.438791 2.239713 0.000000 rotvec 0.000000 0.000000 0.000000"
 if "$tmp/model_check" --paper >"$tmp/paper.txt" && grep -qx "paper ok" "$tmp/paper.txt"; then ok; else bad "paper kinematics: $(cat "$tmp/paper.txt")"; fi
+
+# The specialised kinematics (ks_model.kin) of every robot above, prismatic and tilted axes too, against the generic path.
+if gcc "${FW_CFLAGS[@]}" -Itests/unit tests/unit/test_kin_gen.c firmware/core/ks_kin.c firmware/core/ks_math.c \
+     "$tmp"/{dual_arm_13,good_mixed,good_planar,three_arm_15,ks_robots}.o -o "$tmp/test_kin_gen" -lcmocka -lm 2>"$tmp/cc.log" &&
+   "$tmp/test_kin_gen" >"$tmp/kin.txt" 2>&1; then ok
+else bad "specialised kinematics: $(cat "$tmp/cc.log" "$tmp/kin.txt")"; fi
 
 # --ee picks end-effectors explicitly, in the order given (a non-leaf link is allowed).
 if "$URDFGEN" --ee l7,ee2 firmware/robots/three_arm_15.urdf "$tmp/three_arm_15.c" >/dev/null &&

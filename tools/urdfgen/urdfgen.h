@@ -94,6 +94,17 @@ std::vector<size_t> tree_order(const RawRobot &raw);
 // Parses the XML with urdfdom and builds the model; ee_links empty = every leaf link in file order.
 GenModel build_model(const std::string &xml, const RawRobot &raw, const std::vector<std::string> &ee_links);
 
+// The float a table holds for v: values within 1e-12 of zero (e.g. cos of a decimal pi/2, ~6e-17) are 0,
+// residue of the decimal angles in the URDF, not geometry.
+float table_float(double v);
+
+// table_float(v) as the shortest C float literal that reads back as the same float.
+std::string c_float(double v);
+
+// The robot's specialised kinematics (ks_kin_ops): straight-line C with the model's constants folded,
+// defining the static const ks_kin_ops `ops` that model_to_c's table points at.
+std::string kin_to_c(const GenModel &m, const std::string &ops);
+
 // Writes the C definition of ks_robot_<name>; source is quoted in the header comment.
 std::string model_to_c(const GenModel &m, const std::string &source);
 
