@@ -100,6 +100,26 @@ void ks_rot_log(const float *r, float *rv)
     for (int i = 0; i < 3; i++) rv[i] = sign * th * n[i] / nn;
 }
 
+/* Apart, so that the common path needs no registers saved for these calls. */
+__attribute__((noinline)) static ks_sin_cos libm_sincos(float x) { return (ks_sin_cos){sinf(x), cosf(x)}; }
+
+ks_sin_cos ks_sincos(float x)
+{
+    if (!(fabsf(x) <= 8192.0f)) return libm_sincos(x);
+    const float round = 12582912.0f; /* 1.5 * 2^23: adding and subtracting it rounds to an integer */
+    float k = (x * 0.636619772f + round) - round; /* nearest multiple of pi/2 */
+    /* x - k pi/2 with pi/2 in three parts (Cephes), the first two exact in products with k <= 2^13 */
+    float r = ((x - k * 1.5703125f) - k * 4.837512969970703125e-4f) - k * 7.54978995489188216e-8f;
+    float z = r * r; /* |r| <= pi/4: Cephes' sinf and cosf polynomials */
+    float sr = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r + r;
+    float cr = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z * z - 0.5f * z + 1.0f;
+    int q = (int)k;
+    ks_sin_cos out = (q & 1) ? (ks_sin_cos){cr, sr} : (ks_sin_cos){sr, cr};
+    if (q & 2) out.s = -out.s;
+    if ((q + 1) & 2) out.c = -out.c;
+    return out;
+}
+
 int ks_all_finite(const float *v, int n)
 {
     for (int i = 0; i < n; i++)

@@ -34,6 +34,14 @@ void ks_rot_exp(const float *rv, float *r);
 /* Rotation vector of r with angle in [0, pi], accurate near 0 and near pi. */
 void ks_rot_log(const float *r, float *rv);
 
+typedef struct {
+    float s, c;
+} ks_sin_cos;
+
+/* sin x and cos x together, within 1.5e-7 of the exact values: one quadrant reduction and two short
+ * polynomials where newlib's sinf and cosf reduce twice (|x| > 8192 or not finite: sinf and cosf). */
+ks_sin_cos ks_sincos(float x);
+
 /* 1 when all n values are finite, else 0. */
 int ks_all_finite(const float *v, int n);
 

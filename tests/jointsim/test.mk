@@ -3,7 +3,7 @@
 JS_TEST_DIR := $(BUILD)/san/tests/jointsim
 JS_TESTS := test_sdo test_nmt test_state test_csp test_faults test_fuzz test_control
 JS_TEST_BINS := $(addprefix $(JS_TEST_DIR)/,$(JS_TESTS))
-JS_TEST_OBJS := $(call objs,san,$(JOINTSIM_LIB_SRC) $(BUS_SRC) $(ROBOT_C))
+JS_TEST_OBJS := $(call objs,san,$(JOINTSIM_LIB_SRC) $(BUS_SRC) $(ROBOT_C) firmware/core/ks_math.c)
 
 $(JS_TEST_DIR)/%.o: INCLUDES += -Itools/jointsim
 $(JS_TEST_BINS): $(JS_TEST_DIR)/%: $(JS_TEST_DIR)/%.o $(JS_TEST_OBJS)

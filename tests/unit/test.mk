@@ -16,10 +16,10 @@ $(UNIT_DIR)/test_dls.o: INCLUDES += -Itools/dlsstudy
 $(UNIT_DIR)/test_dls: $(UNIT_DIR)/test_dls.o $(call objs,san,$(DLS_SYSTEMS_SRC)) $(UNIT_CORE_OBJS)
 	$(CXX) $(UNIT_LDFLAGS) $^ -o $@ -lcmocka -lm
 
-$(UNIT_DIR)/test_fd $(UNIT_DIR)/test_rotation $(UNIT_DIR)/test_kin_gen: $(UNIT_DIR)/%: $(UNIT_DIR)/%.o $(UNIT_CORE_OBJS)
+$(UNIT_DIR)/test_fd $(UNIT_DIR)/test_rotation $(UNIT_DIR)/test_kin_gen $(UNIT_DIR)/test_sincos: $(UNIT_DIR)/%: $(UNIT_DIR)/%.o $(UNIT_CORE_OBJS)
 	$(CC) $(UNIT_LDFLAGS) $^ -o $@ -lcmocka -lm
 
-UNIT_TESTS := $(addprefix $(UNIT_DIR)/,test_kdl test_fd test_rotation test_dls test_kin_gen)
+UNIT_TESTS := $(addprefix $(UNIT_DIR)/,test_kdl test_fd test_rotation test_dls test_kin_gen test_sincos)
 TESTS += $(UNIT_TESTS)
 TEST_DEPS += $(UNIT_TESTS)
 

@@ -212,8 +212,10 @@ expect_registry_error() {
 expect_registry_error "bad-name" three_arm_15
 expect_registry_error "three_arm_15" three_arm_15 three_arm_15
 
-if ! g++ -std=c++17 -Wall -Wextra -Werror -isystem /usr/include/eigen3 -Ifirmware/core -Ifirmware/robots \
-     $T/model_check.cpp "$tmp"/{dual_arm_13,good_mixed,good_planar,three_arm_15,ks_robots}.o -o "$tmp/model_check" 2>"$tmp/cc.log"; then
+# the tables' kinematics call ks_sincos
+if ! gcc "${FW_CFLAGS[@]}" -c firmware/core/ks_math.c -o "$tmp/ks_math.o" 2>"$tmp/cc.log" ||
+   ! g++ -std=c++17 -Wall -Wextra -Werror -isystem /usr/include/eigen3 -Ifirmware/core -Ifirmware/robots \
+     $T/model_check.cpp "$tmp"/{dual_arm_13,good_mixed,good_planar,three_arm_15,ks_robots,ks_math}.o -o "$tmp/model_check" 2>"$tmp/cc.log"; then
   bad "model_check does not build: $(cat "$tmp/cc.log")"
   echo "$pass passed, $fail failed"; exit 1
 fi
@@ -248,8 +250,8 @@ expect_model good_planar "task_dim 3" "parents -1 0" "axis j1 0.000000 0.000000 
 if "$tmp/model_check" --paper >"$tmp/paper.txt" && grep -qx "paper ok" "$tmp/paper.txt"; then ok; else bad "paper kinematics: $(cat "$tmp/paper.txt")"; fi
 
 # The specialised kinematics (ks_model.kin) of every robot above, prismatic and tilted axes too, against the generic path.
-if gcc "${FW_CFLAGS[@]}" -Itests/unit tests/unit/test_kin_gen.c firmware/core/ks_kin.c firmware/core/ks_math.c \
-     "$tmp"/{dual_arm_13,good_mixed,good_planar,three_arm_15,ks_robots}.o -o "$tmp/test_kin_gen" -lcmocka -lm 2>"$tmp/cc.log" &&
+if gcc "${FW_CFLAGS[@]}" -Itests/unit tests/unit/test_kin_gen.c firmware/core/ks_kin.c \
+     "$tmp"/{dual_arm_13,good_mixed,good_planar,three_arm_15,ks_robots,ks_math}.o -o "$tmp/test_kin_gen" -lcmocka -lm 2>"$tmp/cc.log" &&
    "$tmp/test_kin_gen" >"$tmp/kin.txt" 2>&1; then ok
 else bad "specialised kinematics: $(cat "$tmp/cc.log" "$tmp/kin.txt")"; fi
 

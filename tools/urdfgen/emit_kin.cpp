@@ -1,5 +1,5 @@
 // urdfgen: one robot's specialised kinematics (ks_kin_ops), straight-line C with the model's constants
-// folded: every joint turned so that its axis is z (one cosf/sinf per revolute joint, a rotation that
+// folded: every joint turned so that its axis is z (one ks_sincos per revolute joint, a rotation that
 // changes two columns), products by an exact 0 dropped and by +-1 reduced to a sign, Jacobian entries
 // weighted as they are written and entries that are always 0 not written at all.
 #include "urdfgen.h"
@@ -167,8 +167,9 @@ TurnedFk fk_code(const GenModel &m)
         if (g.prismatic) {
             for (int i = 0; i < 3; i++) out.p[i] = code.value(Sum().add(f.r[3 * i + 2], var(q)).add(f.p[i]));
         } else {
-            const Sym c = code.local("c" + std::to_string(j), "cosf(" + q + ")");
-            const Sym s = code.local("s" + std::to_string(j), "sinf(" + q + ")");
+            const std::string sc = "sc" + std::to_string(j);
+            code.body << "    const ks_sin_cos " << sc << " = ks_sincos(" << q << ");\n";
+            const Sym c = var(sc + ".c"), s = var(sc + ".s");
             for (int i = 0; i < 3; i++) {
                 out.r[3 * i] = code.value(Sum().add(f.r[3 * i], c).add(f.r[3 * i + 1], s));
                 out.r[3 * i + 1] = code.value(Sum().add(f.r[3 * i], s, -1).add(f.r[3 * i + 1], c));
