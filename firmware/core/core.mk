@@ -16,3 +16,6 @@ $(BUILD)/arm/libkscore.a: $(CORE_ARM_OBJS)
 
 ALL_TARGETS += $(BUILD)/arm/libkscore.a
 MAKE_SIZE_REPORT = echo "firmware/core for Cortex-M4F (text = code, data + bss = RAM):" && $(ARM_SIZE) -t $(BUILD)/arm/libkscore.a | tail -n 1
+# -O3 for the core on the M4 (measured by make bench: the dual arm's period 6-8 % fewer instructions,
+# 2.8 KB more code; make prints the core's size)
+$(CORE_ARM_OBJS): ARM_CFLAGS := $(subst -O2,-O3,$(ARM_CFLAGS))

@@ -1,6 +1,7 @@
 #include "ks_planner.h"
 
 #include <math.h>
+#include <string.h>
 
 #include "ks_limits.h"
 #include "ks_math.h"
@@ -13,6 +14,14 @@ static const uint8_t *task_rows(const ks_model *m) { return m->task_dim == 3 ? R
 
 /* Weight of 6D row r: positions are divided by the characteristic length. */
 static float row_weight(const ks_planner *pl, int r) { return r < 3 ? 1.0f / pl->params.char_length : 1.0f; }
+
+/* W d6 scaled by k in task rows (task_dim values); inv_len = 1 / L, computed once per period. */
+static void weigh(const ks_model *m, float inv_len, const float *d6, float k, float *out)
+{
+    const uint8_t *rows = task_rows(m);
+    const float kp = k * inv_len;
+    for (int r = 0; r < m->task_dim; r++) out[r] = (rows[r] < 3 ? kp : k) * d6[rows[r]];
+}
 
 /* d = a - b as position difference and rotation vector of Ra Rb^T (SI). */
 static void frame_diff(const ks_frame *a, const ks_frame *b, float *d)
@@ -29,11 +38,19 @@ static void pose_to_frame(const ks_pose *p, ks_frame *f)
     ks_rot_exp(p->rv, f->r);
 }
 
-/* Weighted task-space vector (task_dim values) of a 6D SI quantity, scaled by k. */
-static void weigh(const ks_planner *pl, const float *d6, float k, float *out)
+static int same_pose(const ks_pose *a, const ks_pose *b) { return !memcmp(a, b, sizeof *a); }
+
+/* The frame of target pose p, from the cache when p is one of its two poses (bit for bit); else
+ * computed into the slot the other pose of this period (slot keep) does not hold. Returns the slot. */
+static int target_frame(ks_target_frames *c, const ks_pose *p, int keep)
 {
-    const uint8_t *rows = task_rows(pl->model);
-    for (int r = 0; r < pl->model->task_dim; r++) out[r] = k * row_weight(pl, rows[r]) * d6[rows[r]];
+    for (int k = 0; k < 2; k++)
+        if ((c->valid & (1u << k)) && same_pose(&c->pose[k], p)) return k;
+    const int k = (keep == 0) ? 1 : 0;
+    c->pose[k] = *p;
+    pose_to_frame(p, &c->frame[k]);
+    c->valid |= (uint8_t)(1u << k);
+    return k;
 }
 
 static int check_model(const ks_model *m)
@@ -89,6 +106,7 @@ ks_status ks_planner_init(ks_planner *pl, const ks_model *model, const ks_params
     if (!ks_all_finite(theta, model->n_joints)) return KS_ERR_FEEDBACK_NONFINITE;
     pl->model = model;
     pl->params = *params;
+    pl->full_report = false;
     ks_planner_reset(pl, theta);
     return KS_OK;
 }
@@ -107,6 +125,7 @@ void ks_planner_reset(ks_planner *pl, const float *theta)
         pl->theta_carry[j] = 0.0f;
     }
     pl->have_prev = false;
+    for (int i = 0; i < KS_MAX_EES; i++) pl->target_cache[i].valid = 0;
 }
 
 /* No motion: repeat the previous command and forget the previous EE poses. */
@@ -182,31 +201,37 @@ ks_status ks_planner_step(ks_planner *pl, const float *theta, const ks_target *t
     if (!targets_finite(targets, ne)) return hold(pl, theta_cmd, KS_ERR_TARGET_NONFINITE);
 
     ks_fk(m, theta, &pl->kin);
+    const float inv_len = 1.0f / pr->char_length;
+    const bool velocities = pl->have_prev && (pr->network || pl->full_report);
     float e[KS_MAX_EES][6], dt_task[KS_MAX_EES][6], w[KS_MAX_EES];
     for (int i = 0; i < ne; i++) {
         const ks_frame *s = &pl->kin.ee[i];
-        ks_frame t_now, t_next;
+        ks_target_frames *tc = &pl->target_cache[i];
+        const int k_now = target_frame(tc, &targets[i].now, -1);
+        const ks_frame *t_now = &tc->frame[k_now];
+        const ks_frame *t_next = &tc->frame[target_frame(tc, &targets[i].next, k_now)];
         float d[6], v[6], tdot[6];
-        pose_to_frame(&targets[i].now, &t_now);
-        pose_to_frame(&targets[i].next, &t_next);
-        frame_diff(&t_now, s, d);
-        weigh(pl, d, 1.0f, e[i]);
+        frame_diff(t_now, s, d);
+        weigh(m, inv_len, d, 1.0f, e[i]);
         rep->err_norm[i] = ks_norm(e[i], b);
-        frame_diff(&t_next, &t_now, d);
-        weigh(pl, d, 1.0f, dt_task[i]);
-        weigh(pl, d, 1.0f / pr->dt, tdot);
-        if (pl->have_prev) {
+        frame_diff(t_next, t_now, d);
+        weigh(m, inv_len, d, 1.0f, dt_task[i]);
+        w[i] = 0.0f;
+        for (int k = 0; k < 6; k++) rep->ee_vel[i][k] = 0.0f;
+        if (velocities) {
             frame_diff(s, &pl->ee_prev[i], rep->ee_vel[i]);
             for (int k = 0; k < 6; k++) rep->ee_vel[i][k] /= pr->dt;
-        } else {
-            for (int k = 0; k < 6; k++) rep->ee_vel[i][k] = 0.0f;
+            weigh(m, inv_len, d, 1.0f / pr->dt, tdot);
+            weigh(m, inv_len, rep->ee_vel[i], 1.0f, v);
+            for (int k = 0; k < b; k++) v[k] -= tdot[k];
+            w[i] = ks_norm(v, b);
         }
-        weigh(pl, rep->ee_vel[i], 1.0f, v);
-        for (int k = 0; k < b; k++) v[k] -= tdot[k];
-        w[i] = pl->have_prev ? ks_norm(v, b) : 0.0f;
         rep->vel_err[i] = w[i];
-        for (int k = 0; k < 3; k++) rep->ee[i].p[k] = s->p[k];
-        ks_rot_log(s->r, rep->ee[i].rv);
+        for (int k = 0; k < 3; k++) rep->ee[i].p[k] = pl->full_report ? s->p[k] : 0.0f;
+        if (pl->full_report)
+            ks_rot_log(s->r, rep->ee[i].rv);
+        else
+            for (int k = 0; k < 3; k++) rep->ee[i].rv[k] = 0.0f;
     }
 
     if (pr->network && pl->have_prev) {

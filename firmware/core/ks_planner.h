@@ -34,6 +34,14 @@ typedef struct {
     ks_pose next;
 } ks_target;
 
+/* A target pose and its frame, kept so the pose the next period repeats is not turned into a
+ * rotation again (this period's next is usually the next period's now). */
+typedef struct {
+    ks_pose pose[2];
+    ks_frame frame[2];
+    uint8_t valid; /* bit k: slot k holds a pose */
+} ks_target_frames;
+
 typedef struct {
     ks_method method;
     bool network;               /* competitive network on/off */
@@ -45,14 +53,16 @@ typedef struct {
     ks_network_params net;
 } ks_params;
 
-/* What one period computed, for telemetry and logs (weighted task units). */
+/* What one period computed, for telemetry and logs (weighted task units). The fields marked "full"
+ * are report-only: computed when ks_planner.full_report is set (vel_err and ee_vel also whenever the
+ * network runs, which needs them), 0 otherwise. */
 typedef struct {
     float err_norm[KS_MAX_EES];   /* ||W e_i|| at the period's start */
-    float vel_err[KS_MAX_EES];    /* w_i = ||W (v_i - tdot_i)||, 0 on the first period */
+    float vel_err[KS_MAX_EES];    /* full: w_i = ||W (v_i - tdot_i)||, 0 on the first period */
     float gain[KS_MAX_EES];       /* network gain factor g_i (1 when off or first period) */
     bool winner[KS_MAX_EES];      /* Y_i: the network raised this EE's gain */
-    ks_pose ee[KS_MAX_EES];       /* measured EE poses (SI) */
-    float ee_vel[KS_MAX_EES][6];  /* measured EE velocities v_i (m/s, rad/s), 0 on the first period */
+    ks_pose ee[KS_MAX_EES];       /* full: measured EE poses (SI) */
+    float ee_vel[KS_MAX_EES][6];  /* full: measured EE velocities v_i (m/s, rad/s), 0 on the first period */
     float vel_scale;              /* uniform scale applied for velocity limits (1 = none) */
     uint16_t clamped;             /* joints clamped at a position limit this period */
 } ks_report;
@@ -65,7 +75,9 @@ typedef struct {
     float theta_carry[KS_MAX_JOINTS]; /* rounding lost by theta_cmd, carried into the next step */
     ks_frame ee_prev[KS_MAX_EES];    /* EE frames of the previous period, for v_i */
     bool have_prev;
+    bool full_report;                /* compute the report-only fields too (false after init) */
     ks_report report;
+    ks_target_frames target_cache[KS_MAX_EES]; /* the last two target poses of each EE and their frames */
     /* scratch for one period */
     ks_kin kin;
     float jac[KS_MAX_EES][6][KS_MAX_JOINTS];

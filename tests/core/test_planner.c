@@ -109,6 +109,51 @@ static void test_bad_model(void **state)
     assert_int_equal(ks_planner_init(&pl, dual(), &p, q), KS_ERR_FEEDBACK_NONFINITE);
 }
 
+/* A moving target, both methods, network on and off: a planner whose target-frame cache is emptied
+ * before every period, and one without the report-only fields, command bit for bit what a planner
+ * with the cache and the full report commands; the report-only fields are 0 when not asked for. */
+static void test_cache_and_report_change_nothing(void **state)
+{
+    (void)state;
+    static ks_planner ref, nocache;
+    for (int c = 0; c < 4; c++) {
+        ks_params p;
+        float q[KS_MAX_JOINTS], cmd[3][KS_MAX_JOINTS];
+        start(&p, q);
+        p.method = (c & 1) ? KS_METHOD_TRADITIONAL : KS_METHOD_SUBBASE;
+        p.network = (c & 2) != 0;
+        assert_int_equal(ks_planner_set_params(&pl, &p), KS_OK);
+        ref = pl;
+        ref.full_report = true;
+        nocache = ref;
+        const int n = dual()->n_joints;
+        for (int k = 0; k < 20; k++) {
+            for (int i = 0; i < 2; i++) { /* now = the previous next: what the cache is for */
+                targets[i].now = targets[i].next;
+                targets[i].next.p[0] += 0.002f;
+                targets[i].next.rv[1] += 0.003f * (float)(i + 1);
+            }
+            memset(nocache.target_cache, 0, sizeof nocache.target_cache);
+            assert_int_equal(ks_planner_step(&ref, q, targets, cmd[0]), KS_OK);
+            assert_int_equal(ks_planner_step(&nocache, q, targets, cmd[1]), KS_OK);
+            assert_int_equal(ks_planner_step(&pl, q, targets, cmd[2]), KS_OK);
+            assert_memory_equal(cmd[0], cmd[1], (size_t)n * sizeof(float));
+            assert_memory_equal(cmd[0], cmd[2], (size_t)n * sizeof(float));
+            assert_memory_equal(&ref.report, &nocache.report, sizeof ref.report);
+            for (int i = 0; i < 2; i++) {
+                assert_float_equal(pl.report.err_norm[i], ref.report.err_norm[i], 0.0f);
+                assert_float_equal(pl.report.gain[i], ref.report.gain[i], 0.0f);
+                assert_float_equal(pl.report.vel_err[i], p.network ? ref.report.vel_err[i] : 0.0f, 0.0f);
+                assert_float_equal(pl.report.ee[i].rv[0], 0.0f, 0.0f);
+                assert_float_equal(pl.report.ee[i].p[2], 0.0f, 0.0f);
+                assert_float_equal(ref.report.ee[i].p[2], pl.kin.ee[i].p[2], 0.0f);
+                if (k > 0) assert_true(ref.report.vel_err[i] > 0.0f);
+            }
+            for (int j = 0; j < n; j++) q[j] = 0.5f * (q[j] + cmd[0][j]); /* drives halfway there */
+        }
+    }
+}
+
 static void test_status_names(void **state)
 {
     (void)state;
@@ -120,7 +165,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_nonfinite_feedback), cmocka_unit_test(test_nonfinite_target),
         cmocka_unit_test(test_bad_params),         cmocka_unit_test(test_bad_model),
-        cmocka_unit_test(test_status_names),
+        cmocka_unit_test(test_status_names),       cmocka_unit_test(test_cache_and_report_change_nothing),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -77,6 +77,7 @@ RunMetrics run(const Scenario &sc, const Combination &c, const JointModel &jm, s
     std::vector<float> q = sc.start;
     ks_status st = ks_planner_init(pl.get(), m, &p, q.data());
     if (st != KS_OK) throw std::runtime_error("scenario " + sc.name + ": " + ks_status_str(st));
+    pl->full_report = true; // the run's measured poses, velocities and velocity errors go in the report
 
     const int ne = m->n_ees;
     const double dt = p.dt;
