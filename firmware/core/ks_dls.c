@@ -2,46 +2,36 @@
 
 #include <math.h>
 
-/* Householder QR of [J; sqrt(lambda) I] into w->qr, [v; 0] into w->qb: R in qr[0..n)[0..n). */
+/* Householder QR of [J v; sqrt(lambda) I 0], stored by columns so each reflection runs down contiguous
+ * memory: R in the upper triangle of columns 0..n), Q^T [v; 0] in column n. Damping rows m + j, j > k,
+ * are still sqrt(lambda) e_j when column k is reflected, zero in column k: rows past m + k take no
+ * part, so every reflection is over rows k..m+k. */
 static void factor(ks_dls_work *w, int m, int n, float lambda)
 {
     const float sl = sqrtf(lambda);
-    for (int i = 0; i < m; i++) {
-        for (int j = 0; j < n; j++) w->qr[i][j] = w->a[i][j];
-        w->qb[i] = w->b[i];
+    for (int j = 0; j <= n; j++) {
+        float *col = w->qr[j];
+        for (int i = 0; i < m; i++) col[i] = (j < n) ? w->a[i][j] : w->b[i];
+        for (int i = m; i < m + n; i++) col[i] = 0.0f;
+        if (j < n) col[m + j] = sl;
     }
-    for (int i = m; i < m + n; i++) {
-        for (int j = 0; j < n; j++) w->qr[i][j] = (i - m == j) ? sl : 0.0f;
-        w->qb[i] = 0.0f;
-    }
-    float u[KS_DLS_MAX_ROWS + KS_MAX_JOINTS];
+    const int len = m + 1;
     for (int k = 0; k < n; k++) {
-        /* reflect column k below the diagonal onto e_k; damping rows m + j, j > k, are still
-         * sqrt(lambda) e_j, zero in column k, so rows past m + k take no part */
-        const int end = m + k + 1;
-        float norm = 0.0f;
-        for (int i = k; i < end; i++) norm += w->qr[i][k] * w->qr[i][k];
-        norm = sqrtf(norm);
-        const float alpha = (w->qr[k][k] > 0.0f) ? -norm : norm;
-        float uu = 0.0f;
-        for (int i = k; i < end; i++) {
-            u[i] = w->qr[i][k] - ((i == k) ? alpha : 0.0f);
-            uu += u[i] * u[i];
-        }
-        if (uu > 0.0f) {
-            const float beta = 2.0f / uu;
-            for (int j = k + 1; j < n; j++) {
-                float s = 0.0f;
-                for (int i = k; i < end; i++) s += u[i] * w->qr[i][j];
-                s *= beta;
-                for (int i = k; i < end; i++) w->qr[i][j] -= s * u[i];
-            }
+        float *u = &w->qr[k][k]; /* becomes the reflector u = x - alpha e_0, then R_kk is put back */
+        float norm2 = 0.0f;
+        for (int i = 0; i < len; i++) norm2 = fmaf(u[i], u[i], norm2);
+        const float norm = sqrtf(norm2); /* >= sqrt(lambda) > 0: column k's damping row */
+        const float x0 = u[0], alpha = (x0 > 0.0f) ? -norm : norm;
+        const float beta = 1.0f / (norm * (norm + fabsf(x0))); /* 2 / |u|^2 */
+        u[0] = x0 - alpha;
+        for (int j = k + 1; j <= n; j++) {
+            float *col = &w->qr[j][k];
             float s = 0.0f;
-            for (int i = k; i < end; i++) s += u[i] * w->qb[i];
-            s *= beta;
-            for (int i = k; i < end; i++) w->qb[i] -= s * u[i];
+            for (int i = 0; i < len; i++) s = fmaf(u[i], col[i], s);
+            s *= -beta;
+            for (int i = 0; i < len; i++) col[i] = fmaf(s, u[i], col[i]);
         }
-        w->qr[k][k] = alpha; /* |R_kk| >= sqrt(lambda) > 0 */
+        u[0] = alpha;
     }
 }
 
@@ -80,23 +70,24 @@ static void normal_residual(const ks_dls_work *w, int m, int n, float lambda, co
     }
 }
 
-/* z <- R^-1 z (upper triangular R in qr) */
+/* z <- R^-1 z (R: upper triangle of qr's columns), by columns */
 static void solve_r(const ks_dls_work *w, int n, float *z)
 {
     for (int k = n - 1; k >= 0; k--) {
-        float s = z[k];
-        for (int j = k + 1; j < n; j++) s -= w->qr[k][j] * z[j];
-        z[k] = s / w->qr[k][k];
+        const float *col = w->qr[k];
+        z[k] /= col[k];
+        for (int i = 0; i < k; i++) z[i] = fmaf(-col[i], z[k], z[i]);
     }
 }
 
-/* z <- R^-T z */
+/* z <- R^-T z, by columns of R (rows of R^T) */
 static void solve_rt(const ks_dls_work *w, int n, float *z)
 {
     for (int k = 0; k < n; k++) {
+        const float *col = w->qr[k];
         float s = z[k];
-        for (int i = 0; i < k; i++) s -= w->qr[i][k] * z[i];
-        z[k] = s / w->qr[k][k];
+        for (int i = 0; i < k; i++) s = fmaf(-col[i], z[i], s);
+        z[k] = s / col[k];
     }
 }
 
@@ -104,7 +95,7 @@ int ks_dls_solve(ks_dls_work *w, int m, int n, float lambda, float *x)
 {
     if (m < 0 || m > KS_DLS_MAX_ROWS || n <= 0 || n > KS_MAX_JOINTS || !(lambda > 0.0f)) return -1;
     factor(w, m, n, lambda);
-    for (int k = 0; k < n; k++) x[k] = w->qb[k];
+    for (int k = 0; k < n; k++) x[k] = w->qr[n][k];
     solve_r(w, n, x);
     /* one step of the corrected semi-normal equations: R^T R = J^T J + lambda I */
     float d[KS_MAX_JOINTS];

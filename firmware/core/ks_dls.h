@@ -3,7 +3,9 @@
  * by the corrected semi-normal equations (x += R^-1 R^-T g) whose residual g = J^T (v - J x) - lambda x
  * is summed in about twice float precision (fma products, compensated sums). The QR alone was off by
  * up to percents of the step at singular poses, where its rounding reaches J's null direction; with the
- * step, every class of the planner's systems is within 1.3e-6 of double (docs/planner.md, "The DLS solve"). */
+ * step, every class of the planner's systems is within 1.3e-6 of double (docs/planner.md, "The DLS solve").
+ * Every multiply-add of the QR and the triangular solves is an fmaf: one instruction on the Cortex-M4F
+ * (and on x86 with -mfma), the same rounding on every target. */
 #ifndef KS_DLS_H
 #define KS_DLS_H
 
@@ -15,8 +17,8 @@
 typedef struct {
     float a[KS_DLS_MAX_ROWS][KS_MAX_JOINTS];                 /* J, written by the caller, kept */
     float b[KS_DLS_MAX_ROWS];                                /* v, written by the caller, kept */
-    float qr[KS_DLS_MAX_ROWS + KS_MAX_JOINTS][KS_MAX_JOINTS]; /* [J; sqrt(lambda) I], reduced to R */
-    float qb[KS_DLS_MAX_ROWS + KS_MAX_JOINTS];               /* [v; 0], reduced to Q^T [v; 0] */
+    /* [J v; sqrt(lambda) I 0] by columns (each reflection runs down contiguous memory), reduced to [R Q^T v] */
+    float qr[KS_MAX_JOINTS + 1][KS_DLS_MAX_ROWS + KS_MAX_JOINTS];
 } ks_dls_work;
 
 /* Solves the m x n system whose rows are in w->a[0..m) and right side in w->b[0..m); writes x[0..n).
