@@ -212,11 +212,11 @@ ks_status ks_planner_step(ks_planner *pl, const float *theta, const ks_target *t
             w[i] = ks_norm(v, b);
         }
         rep->vel_err[i] = w[i];
-        for (int k = 0; k < 3; k++) rep->ee[i].p[k] = pl->full_report ? s->p[k] : 0.0f;
-        if (pl->full_report)
+        rep->ee[i] = (ks_pose){{0.0f}, {0.0f}};
+        if (pl->full_report) {
+            for (int k = 0; k < 3; k++) rep->ee[i].p[k] = s->p[k];
             ks_rot_log(s->r, rep->ee[i].rv);
-        else
-            for (int k = 0; k < 3; k++) rep->ee[i].rv[k] = 0.0f;
+        }
     }
 
     if (pr->network && pl->have_prev) {
