@@ -14,9 +14,9 @@ SWEEP_PER_KIND=2      # 10 kinds: 20 injections, about 90 s of the motion (the C
 SWEEP_REACH_S=5       # static poses before the motion: the reach need not converge for this
 SWEEP_SETTLE_S=0.3    # RUN before the next injection's random gap starts
 # no injection starts later than this after the motion's start, so that the teardown and the judge fit
-# in the scenario's limit on a slow guest (the judge then reports what is missing); a guest 1.7x slower
-# than usual (the host itself slower) took 8-10 s an injection where 4 is usual: 20 need ~200 s
-SWEEP_BUDGET_S=220
+# in the scenario's limit on a slow guest (the judge then reports what is missing); scaled like the limit,
+# by the guest's speed: a guest 1.7x slower than usual took 8-10 s an injection where 4 is usual
+SWEEP_BUDGET_S=$(hil_scaled 220)
 SWEEP_SEED=$(od -An -N2 -tu2 /dev/urandom | tr -d ' ')   # a fresh schedule each run; results: seed, schedule
 VENV_PYTHON=${KS_VENV:-$HOME/.cache/kinsync/venv}/bin/python   # the PyPI lcm module (docs/lcm.md)
 

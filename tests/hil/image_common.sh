@@ -16,14 +16,15 @@ RIG_RATE_HZ=$IMAGE_RATE   # rig_lcm_task scales the task's planner gain to it
 # the image's lines since its reset in this scenario
 image_lines() { tail -c +$((IMAGE_FROM + 1)) "$HIL_IMAGE_LOG" | tr '\r' '\n' | grep -a '^kinsync-stm32f405:'; }
 
-# image_wait_line ERE S: waits up to S s for a line of the image matching ERE
+# image_wait_line ERE S: waits up to S s (hil_scaled) for a line of the image matching ERE
 image_wait_line() {
-  local end=$((SECONDS + $2))
+  local limit end
+  limit=$(hil_scaled "$2") end=$((SECONDS + limit))
   while ((SECONDS < end)); do
     image_lines | grep -Eq "$1" && return 0
     sleep 0.2
   done
-  echo "image_wait_line: no '$1' from the image in $2 s; last: $(image_lines | tail -n 2 | tr '\n' ';')"
+  echo "image_wait_line: no '$1' from the image in $limit s; last: $(image_lines | tail -n 2 | tr '\n' ';')"
   return 1
 }
 

@@ -29,7 +29,7 @@ sweep_schedule() {
 }
 
 # Waits count time, not rounds: in a busy guest a round's fork and sleep can take many times its 50 ms.
-sweep_deadline() { SWEEP_DEADLINE=$(( ${EPOCHREALTIME/./} + ${1%.*} * 1000000 )); }   # in whole seconds
+sweep_deadline() { SWEEP_DEADLINE=$(( ${EPOCHREALTIME/./} + $(hil_scaled "$1") * 1000000 )); }   # whole s, hil_scaled
 sweep_in_time() { [ "${EPOCHREALTIME/./}" -lt "$SWEEP_DEADLINE" ]; }
 
 # The firmware's state from its newest FW_STATUS on the bus (candump's log, read from its end): SWEEP_FW
@@ -56,7 +56,7 @@ sweep_wait() {
     sweep_in_time || break
     sleep 0.05
   done
-  echo "sweep_wait: no '$want' after $2 s (last FW_STATUS: $SWEEP_FW at $SWEEP_FW_T)"
+  echo "sweep_wait: no '$want' after $(hil_scaled "$2") s (last FW_STATUS: $SWEEP_FW at $SWEEP_FW_T)"
   return 1
 }
 

@@ -57,6 +57,19 @@ if ! setup >"$setup_log" 2>&1; then
   exit 3
 fi
 
+# The guest's speed against the machine the rig's limits were set on (HIL_REF_LOOP_MS: the median of
+# three runs of speed_loop there, idle): every "up to S s" wait and every scenario limit is multiplied
+# by HIL_SLOW_PM / 1000, between 1 and 3. CI machines ran the same rig up to 1.8x slower; what a
+# scenario asserts is counted in control periods and frames, not in seconds, and does not scale.
+HIL_REF_LOOP_MS=${HIL_REF_LOOP_MS:-1000}
+speed_loop() { local i t=$(ms); for ((i = 0; i < 20000; i++)); do :; done; echo $(( $(ms) - t )); }
+loops=$( { speed_loop; speed_loop; speed_loop; } | sort -n | tr '\n' ' ')
+loop_ms=$(echo "$loops" | awk '{ print $2 }')
+HIL_SLOW_PM=$(( loop_ms * 1000 / HIL_REF_LOOP_MS ))
+(( HIL_SLOW_PM < 1000 )) && HIL_SLOW_PM=1000
+(( HIL_SLOW_PM > 3000 )) && HIL_SLOW_PM=3000
+say "guest speed: loop ${loops% } ms, reference $HIL_REF_LOOP_MS ms: limits x$((HIL_SLOW_PM / 1000)).$(printf %03d $((HIL_SLOW_PM % 1000)))"
+
 # What the guest's network stack dropped so far: packets of a full per-CPU input queue (CAN frames
 # and LCM datagrams alike), UDP datagrams of a full socket buffer, UDP input errors.
 net_drops() {
@@ -86,7 +99,7 @@ dump_dir=/run/kinsync-hil   # tmpfs (virtme-init mounts one on /run)
 mkdir -p "$dump_dir"
 n=0 failed=0
 for spec in "$@"; do
-  name=${spec%:*} limit=${spec##*:}
+  name=${spec%:*} limit=$(( (${spec##*:} * HIL_SLOW_PM + 999) / 1000 ))
   n=$((n + 1))
   dir=$out/$name
   mkdir -p "$dir"
@@ -108,7 +121,7 @@ for spec in "$@"; do
     # The scenario runs in its own process group (timeout makes itself the
     # group leader), so everything it started can be ended afterwards.
     (cd "$repo" && exec env OUT="$dir" CAN=vcan0 CANDUMP="$candump" REPO="$repo" BUILD="$build" \
-        HIL_SCENARIO="$name" HIL_TIMEOUT="$limit" \
+        HIL_SCENARIO="$name" HIL_TIMEOUT="$limit" HIL_SLOW_PM="$HIL_SLOW_PM" \
         timeout -k 5 "$limit" bash "$repo/tests/hil/$name.sh") \
       >"$dir/scenario.log" 2>&1 &
     pid=$!

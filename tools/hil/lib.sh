@@ -12,6 +12,7 @@
 #   hil_start NAME CMD...     start CMD in the background, output to $(hil_log NAME) (tmpfs; copied
 #                             to $OUT/NAME.log when the script exits)
 #   hil_run NAME CMD...       run CMD in the foreground, output to $(hil_log NAME); returns its status
+#   hil_scaled S              S s scaled by this guest's speed (every S below is scaled so)
 #   hil_wait NAME [S]         wait (up to S s, default 30) for NAME to exit; returns its status (124: still running)
 #   hil_stop NAME [S]         SIGTERM, then SIGKILL after S s (default 5); returns its status (143 = died of SIGTERM)
 #   hil_running NAME          true while NAME runs
@@ -36,6 +37,9 @@
 HIL_LOGS=${CANDUMP%/*}/${HIL_SCENARIO:-scenario}.logs
 mkdir -p "$HIL_LOGS"
 hil_log() { echo "$HIL_LOGS/$1.log"; }   # hil_log NAME: where NAME's output is while the script runs
+# hil_scaled S: S whole seconds on this guest, S x HIL_SLOW_PM / 1000 (its speed, tools/hil/guest.sh). The
+# waits below scale their limits with it; a scenario's assertions (periods, frames) never do.
+hil_scaled() { echo $(( (${1%.*} * ${HIL_SLOW_PM:-1000} + 999) / 1000 )); }
 declare -A _hil_pid=() _hil_t0=()
 
 _hil_alive() {   # PID is running (a zombie counts as gone)
@@ -76,7 +80,8 @@ hil_signal() {
 }
 
 hil_wait() {
-  local name=$1 limit=${2:-30} pid=${_hil_pid[$1]:-} i rc
+  local name=$1 limit pid=${_hil_pid[$1]:-} i rc
+  limit=$(hil_scaled "${2:-30}")
   [ -n "$pid" ] || { echo "hil_wait: no process $name" >&2; return 127; }
   for ((i = 0; i < limit * 10; i++)); do
     _hil_alive "$pid" || break
@@ -100,7 +105,8 @@ _hil_cpu() {   # _hil_cpu NAME PID: ", cpu U s of W s, S switches/s" (CPU time, 
 }
 
 hil_stop() {
-  local name=$1 limit=${2:-5} pid=${_hil_pid[$1]:-} i rc cpu
+  local name=$1 limit pid=${_hil_pid[$1]:-} i rc cpu
+  limit=$(hil_scaled "${2:-5}")
   [ -n "$pid" ] || { echo "hil_stop: no process $name" >&2; return 127; }
   cpu=$(_hil_cpu "$name" "$pid")
   kill -TERM "$pid" 2>/dev/null
@@ -119,7 +125,8 @@ hil_stop() {
 }
 
 hil_wait_log() {
-  local name=$1 re=$2 limit=${3:-10} i
+  local name=$1 re=$2 limit i
+  limit=$(hil_scaled "${3:-10}")
   for ((i = 0; i <= limit * 10; i++)); do
     grep -Eq -- "$re" "$(hil_log "$name")" 2>/dev/null && return 0
     sleep 0.1
@@ -137,7 +144,8 @@ hil_frames() {
 }
 
 hil_wait_frames() {
-  local want=$1 re=${2:-#} limit=${3:-10} i
+  local want=$1 re=${2:-#} limit i
+  limit=$(hil_scaled "${3:-10}")
   for ((i = 0; i <= limit * 10; i++)); do
     [ "$(hil_frames "$re")" -ge "$want" ] && return 0
     sleep 0.1
