@@ -25,7 +25,7 @@ void ks_app_config_default(ks_app_config *c, const ks_model *model, uint32_t per
     c->co.period_us = period_us;
     c->co.heartbeat_ms = 100;
     c->co.heartbeat_timeout_ms = 350;
-    c->co.sdo_timeout_us = 50000u;
+    c->co.sdo_timeout_us = 300000u; /* what other CANopen masters wait: a drive on a busy bus or host answers late */
     c->co.sdo_retries = 2;
     c->co.boot_wait_us = 500000u;
 }
