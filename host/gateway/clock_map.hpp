@@ -3,13 +3,15 @@
 // Each FW_STATUS gives one sample: the firmware time of a period's SYNC and the host time at which
 // that SYNC (or, without it, the FW_STATUS itself) arrived. Transport and scheduling only ever delay
 // an arrival, so host - fw of a sample is the true offset plus a delay >= 0: the estimate is the
-// minimum of host - fw over the samples of the last `window_us`. A firmware clock that jumps (a
-// reboot) is followed: a lower sample is taken at once (it can only be more accurate), and samples
-// that stay more than `jump_us` above the estimate for `confirm_us` restart the window from them.
-// A reboot steps the clock back by the firmware's uptime (boot and drive setup alone take over a
-// second), while a congested link only delays: on the STM32 image's SLCAN line, FW_STATUS arrived
-// 30-94 ms late for seconds, which the earlier 2 s window, 50 ms jump and 0.5 s confirmation took
-// for a new offset (every pose then looked 94 ms older, and the firmware held on stale targets).
+// minimum of host - fw over the samples of the last `window_us`. A lower sample is taken at once (it
+// can only be more accurate). The window restarts from a sample, in the new clock's own epoch, when
+// its firmware time differs from the one the estimate predicts by more than `jump_us`: a reboot
+// restarts the clock from 0 (compared modulo 2^32, so an uptime past 35.8 min does not look like a step
+// ahead). Otherwise a higher sample is only late: a gateway seconds behind, a congested link. (A reboot
+// that left the clock within jump_us of the old one's is followed as the window slides, in window_us.) The earlier rule, "samples 500 ms above the estimate for 2 s
+// are a new offset", took a gateway 0.6-1.8 s behind on its CAN socket for seconds (the rig's fault
+// sweep on a guest 1.5x slower than usual) for a reboot: every pose then looked that much older, and
+// the firmware held on stale targets.
 #pragma once
 
 #include <cstdint>
@@ -19,7 +21,7 @@ namespace ks::gw {
 
 class ClockMap {
 public:
-    explicit ClockMap(int64_t window_us = 5000000, int64_t jump_us = 500000, int64_t confirm_us = 2000000);
+    explicit ClockMap(int64_t window_us = 20000000, int64_t jump_us = 5000000);
 
     // One sample: firmware time fw of a SYNC and the host time it arrived. Returns fw unwrapped
     // (continuous across 2^32 us wraps; it steps back when the firmware clock does).
@@ -32,7 +34,7 @@ public:
     uint32_t to_fw(int64_t host_us) const { return static_cast<uint32_t>(host_us - offset_us()); }
     // Host time of an unwrapped firmware time.
     int64_t to_host(int64_t fw_unwrapped) const { return fw_unwrapped + offset_us(); }
-    // Times the window restarted on a clock jump.
+    // Times the window restarted on a firmware clock jump.
     int64_t resets() const { return resets_; }
 
 private:
@@ -41,14 +43,11 @@ private:
     };
     void push(const Sample &s);
 
-    int64_t window_us_, jump_us_, confirm_us_;
+    int64_t window_us_, jump_us_;
     std::deque<Sample> window_;  // increasing offsets: front is the minimum (sliding-window minimum)
     bool have_fw_ = false;
     uint32_t last_fw_ = 0;
     int64_t fw_unwrapped_ = 0;
-    bool high_ = false;           // samples have stayed above estimate + jump since high_since_
-    int64_t high_since_ = 0;
-    Sample high_best_{0, 0};     // the lowest of those samples
     int64_t resets_ = 0;
 };
 

@@ -1,6 +1,8 @@
 /* Host <-> firmware clock mapping: ClockMap against a brute-force window minimum of simulated arrivals
- * (true offset + random delays), across the 2^32 us wrap, through a scheduling stall, a firmware reboot
- * and clock drift; and the gateway's choice of the SYNC arrival as the host time of FW_STATUS.TimeUs. */
+ * (true offset + random delays), across the 2^32 us wrap, through a scheduling stall, a gateway that
+ * stays seconds behind, firmware reboots (after a short and a long uptime, and one that leaves the clock
+ * near the old one) and clock drift;
+ * and the gateway's choice of the SYNC arrival as the host time of FW_STATUS.TimeUs. */
 #include <algorithm>
 #include <cmath>
 #include <csetjmp>
@@ -20,7 +22,7 @@ using ks::gw::ClockMap;
 namespace {
 
 const int64_t kPeriod = 10000;    // 100 Hz
-const int64_t kWindow = 5000000;  // ClockMap's default window
+const int64_t kWindow = 20000000;  // ClockMap's default window
 
 // delay >= 50 us, exponential tail with mean 2 ms
 int64_t delay(ks_test_rng *g) { return 50 + static_cast<int64_t>(-2000.0 * std::log(1.0 - ks_test_uniform(g))); }
@@ -92,30 +94,62 @@ void test_congestion_is_not_a_jump(void **)
         c.sample(static_cast<uint32_t>(fw), fw + offset + 18000 + 94000);
         assert_int_equal(c.offset_us(), offset + 18000);
     }
-    for (int k = 0; k < 100; k++, fw += 100000) c.sample(static_cast<uint32_t>(fw), fw + offset + 20000);
+    for (int k = 0; k < 250; k++, fw += 100000) c.sample(static_cast<uint32_t>(fw), fw + offset + 20000);
     assert_int_equal(c.offset_us(), offset + 20000);  // the 18 ms samples left the window
     assert_int_equal(c.resets(), 0);
 }
 
-void test_reboot(void **)
+// The fault sweep on a slow guest: the gateway read its CAN socket 0.6 s, then 1.8 s behind, for 7 s
+// each. Every sample is late; none is a new clock (a lag longer than the window would be followed).
+void test_gateway_behind_is_not_a_jump(void **)
 {
     ClockMap c;
-    const int64_t host0 = 50000000, offset = host0 - 40000000;
-    int64_t host = host0;
-    for (int k = 0; k < 100; k++, host += kPeriod) c.sample(static_cast<uint32_t>(host - offset), host + 200);
-    // the firmware restarts: its clock begins again at 0 (offset grows by 40 s)
-    const int64_t reboot = host, offset2 = reboot;
-    int k = 0;
-    for (; host - reboot < 1990000; k++, host += kPeriod) {
-        c.sample(static_cast<uint32_t>(host - offset2), host + 300 + (k % 3) * 100);
-        assert_int_equal(c.offset_us(), offset + 200);  // not yet confirmed
+    const int64_t offset = 150;
+    int64_t fw = 0;
+    for (int k = 0; k < 500; k++, fw += kPeriod) c.sample(static_cast<uint32_t>(fw), fw + offset);
+    for (int64_t behind : {600000, 1800000})
+        for (int k = 0; k < 700; k++, fw += kPeriod) {
+            c.sample(static_cast<uint32_t>(fw), fw + offset + behind);
+            assert_int_equal(c.offset_us(), offset);
+        }
+    assert_int_equal(c.resets(), 0);
+}
+
+// A reboot restarts the firmware clock from 0: followed at the first sample, after an uptime of 40 s
+// and of 50 min (past 2^31 us, where a step back looks like one ahead modulo 2^32)
+void test_reboot(void **)
+{
+    for (int64_t uptime : {40000000ll, 3000000000ll}) {
+        ClockMap c;
+        const int64_t host0 = 50000000, offset = host0 - uptime;
+        int64_t host = host0;
+        for (int k = 0; k < 100; k++, host += kPeriod) c.sample(static_cast<uint32_t>(host - offset), host + 200);
+        const int64_t reboot = host + 1200000, offset2 = reboot; /* 1.2 s of boot without FW_STATUS */
+        host = reboot;
+        c.sample(0, host + 300);
+        assert_int_equal(c.resets(), 1);
+        assert_int_equal(c.offset_us(), offset2 + 300);
+        for (int k = 1; k < 100; k++) c.sample(static_cast<uint32_t>(k * kPeriod), host + k * kPeriod + 250);
+        assert_int_equal(c.offset_us(), offset2 + 250);
+        assert_int_equal(c.resets(), 1);
     }
-    for (; host - reboot < 2100000; k++, host += kPeriod) c.sample(static_cast<uint32_t>(host - offset2), host + 300 + (k % 3) * 100);
-    assert_int_equal(c.resets(), 1);
-    assert_int_equal(c.offset_us(), offset2 + 300);
     // a clock that jumps ahead (offset shrinks) is followed at once: a lower sample is always better
-    c.sample(static_cast<uint32_t>(host - offset2 + 5000000), host + 300);
-    assert_int_equal(c.offset_us(), offset2 - 5000000 + 300);
+    ClockMap c;
+    for (int k = 0; k < 100; k++) c.sample(static_cast<uint32_t>(k * kPeriod), k * kPeriod + 1000);
+    c.sample(static_cast<uint32_t>(100 * kPeriod + 3000000), 100 * kPeriod + 1000);
+    assert_int_equal(c.offset_us(), 1000 - 3000000);
+}
+
+// A reboot that left the clock near where the old one would be (0.4 s behind it): not a jump, followed
+// as the old samples leave the window
+void test_small_reboot_followed_by_the_window(void **)
+{
+    ClockMap c;
+    for (int k = 0; k < 100; k++) c.sample(static_cast<uint32_t>(k * kPeriod), k * kPeriod + 100);
+    int64_t host = 100 * kPeriod + 700000;
+    for (; host < 100 * kPeriod + 700000 + kWindow + kPeriod; host += kPeriod) c.sample(static_cast<uint32_t>(host - 400000 - 100), host);
+    assert_int_equal(c.resets(), 0);
+    assert_int_equal(c.offset_us(), 400000 + 100);
 }
 
 void test_drift(void **)
@@ -167,7 +201,8 @@ int main()
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_min_over_window),    cmocka_unit_test(test_wrap),  cmocka_unit_test(test_stall_is_not_a_jump),
-        cmocka_unit_test(test_congestion_is_not_a_jump),
+        cmocka_unit_test(test_congestion_is_not_a_jump), cmocka_unit_test(test_gateway_behind_is_not_a_jump),
+        cmocka_unit_test(test_small_reboot_followed_by_the_window),
         cmocka_unit_test(test_reboot),             cmocka_unit_test(test_drift), cmocka_unit_test(test_gateway_uses_sync_arrival),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
