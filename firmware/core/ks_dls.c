@@ -2,16 +2,19 @@
 
 #include <math.h>
 
-/* Householder QR of [J v; sqrt(lambda) I 0], stored by columns so each reflection runs down contiguous
- * memory: R in the upper triangle of columns 0..n), Q^T [v; 0] in column n. Damping rows m + j, j > k,
- * are still sqrt(lambda) e_j when column k is reflected, zero in column k: rows past m + k take no
- * part, so every reflection is over rows k..m+k. */
-static void factor(ks_dls_work *w, int m, int n, float lambda)
+/* Householder QR of [J v (v2); sqrt(lambda) I 0 (0)] (rhs right sides: 1 or 2), stored by columns so
+ * each reflection runs down contiguous memory: R in the upper triangle of columns 0..n), Q^T [v; 0] in
+ * column n (and Q^T [v2; 0] in n + 1). Damping rows m + j, j > k, are still sqrt(lambda) e_j when column
+ * k is reflected, zero in column k: rows past m + k take no part, so every reflection is over rows
+ * k..m+k. */
+static void factor(ks_dls_work *w, int m, int n, float lambda, int rhs)
 {
     const float sl = sqrtf(lambda);
-    for (int j = 0; j <= n; j++) {
+    const int last = n + rhs - 1;
+    for (int j = 0; j <= last; j++) {
         float *col = w->qr[j];
-        for (int i = 0; i < m; i++) col[i] = (j < n) ? w->a[i][j] : w->b[i];
+        const float *v = (j == n) ? w->b : w->b2;
+        for (int i = 0; i < m; i++) col[i] = (j < n) ? w->a[i][j] : v[i];
         for (int i = m; i < m + n; i++) col[i] = 0.0f;
         if (j < n) col[m + j] = sl;
     }
@@ -24,7 +27,7 @@ static void factor(ks_dls_work *w, int m, int n, float lambda)
         const float x0 = u[0], alpha = (x0 > 0.0f) ? -norm : norm;
         const float beta = 1.0f / (norm * (norm + fabsf(x0))); /* 2 / |u|^2 */
         u[0] = x0 - alpha;
-        for (int j = k + 1; j <= n; j++) {
+        for (int j = k + 1; j <= last; j++) {
             float *col = &w->qr[j][k];
             float s = 0.0f;
             for (int i = 0; i < len; i++) s = fmaf(u[i], col[i], s);
@@ -91,17 +94,42 @@ static void solve_rt(const ks_dls_work *w, int n, float *z)
     }
 }
 
-int ks_dls_solve(ks_dls_work *w, int m, int n, float lambda, float *x)
+static int sizes_ok(int m, int n, float lambda)
 {
-    if (m < 0 || m > KS_DLS_MAX_ROWS || n <= 0 || n > KS_MAX_JOINTS || !(lambda > 0.0f)) return -1;
-    factor(w, m, n, lambda);
-    for (int k = 0; k < n; k++) x[k] = w->qr[n][k];
+    return m >= 0 && m <= KS_DLS_MAX_ROWS && n > 0 && n <= KS_MAX_JOINTS && lambda > 0.0f;
+}
+
+/* x = R^-1 (Q^T v), v the right side in column col */
+static void back_solve(const ks_dls_work *w, int n, int col, float *x)
+{
+    for (int k = 0; k < n; k++) x[k] = w->qr[col][k];
     solve_r(w, n, x);
+}
+
+void ks_dls_refine(ks_dls_work *w, int m, int n, float lambda, float *x)
+{
     /* one step of the corrected semi-normal equations: R^T R = J^T J + lambda I */
     float d[KS_MAX_JOINTS];
     normal_residual(w, m, n, lambda, x, d);
     solve_rt(w, n, d);
     solve_r(w, n, d);
     for (int k = 0; k < n; k++) x[k] += d[k];
+}
+
+int ks_dls_solve(ks_dls_work *w, int m, int n, float lambda, float *x)
+{
+    if (!sizes_ok(m, n, lambda)) return -1;
+    factor(w, m, n, lambda, 1);
+    back_solve(w, n, n, x);
+    ks_dls_refine(w, m, n, lambda, x);
+    return 0;
+}
+
+int ks_dls_solve_pair(ks_dls_work *w, int m, int n, float lambda, float *x, float *x2)
+{
+    if (!sizes_ok(m, n, lambda)) return -1;
+    factor(w, m, n, lambda, 2);
+    back_solve(w, n, n, x);
+    back_solve(w, n, n + 1, x2);
     return 0;
 }

@@ -17,12 +17,22 @@
 typedef struct {
     float a[KS_DLS_MAX_ROWS][KS_MAX_JOINTS];                 /* J, written by the caller, kept */
     float b[KS_DLS_MAX_ROWS];                                /* v, written by the caller, kept */
-    /* [J v; sqrt(lambda) I 0] by columns (each reflection runs down contiguous memory), reduced to [R Q^T v] */
-    float qr[KS_MAX_JOINTS + 1][KS_DLS_MAX_ROWS + KS_MAX_JOINTS];
+    float b2[KS_DLS_MAX_ROWS];                               /* a second right side (ks_dls_solve_pair) */
+    /* [J v v2; sqrt(lambda) I 0 0] by columns (each reflection runs down contiguous memory), reduced to
+     * [R Q^T v Q^T v2] */
+    float qr[KS_MAX_JOINTS + 2][KS_DLS_MAX_ROWS + KS_MAX_JOINTS];
 } ks_dls_work;
 
 /* Solves the m x n system whose rows are in w->a[0..m) and right side in w->b[0..m); writes x[0..n).
  * Returns 0, or -1 when the sizes exceed the workspace or lambda <= 0. */
 int ks_dls_solve(ks_dls_work *w, int m, int n, float lambda, float *x);
+
+/* Two right sides of one system at the cost of about one solve: x for w->b and x2 for w->b2, both from
+ * the QR alone (no refinement). A combination of them is then made accurate by ks_dls_refine. 0 or -1. */
+int ks_dls_solve_pair(ks_dls_work *w, int m, int n, float lambda, float *x, float *x2);
+
+/* The refinement step of ks_dls_solve for x, an approximate solution for the right side now in w->b,
+ * after ks_dls_solve_pair factored the same rows and lambda. */
+void ks_dls_refine(ks_dls_work *w, int m, int n, float lambda, float *x);
 
 #endif

@@ -72,11 +72,14 @@ void ks_params_default(ks_params *params)
     params->net.c = 2.0f;
     params->net.sigma = 1e-5f;
     params->net.delta = 1e-5f;
+    ks_sync_params_default(&params->sync);
 }
 
 ks_status ks_params_check(const ks_params *p)
 {
-    if (p->method != KS_METHOD_TRADITIONAL && p->method != KS_METHOD_SUBBASE) return KS_ERR_PARAMS;
+    if (p->method != KS_METHOD_TRADITIONAL && p->method != KS_METHOD_SUBBASE && p->method != KS_METHOD_SYNC)
+        return KS_ERR_PARAMS;
+    if (!ks_sync_params_ok(&p->sync, KS_MAX_EES)) return KS_ERR_PARAMS;
     if (!(p->mu > 0.0f && p->mu < 1.0f) || !(p->lambda > 0.0f) || !isfinite(p->lambda)) return KS_ERR_PARAMS;
     if (!(p->dt > 0.0f) || !isfinite(p->dt) || !(p->char_length > 0.0f) || !isfinite(p->char_length))
         return KS_ERR_PARAMS;
@@ -94,11 +97,13 @@ ks_status ks_planner_init(ks_planner *pl, const ks_model *model, const ks_params
     if (!check_model(model) || ks_segments_find(model, &pl->seg) != 0) return KS_ERR_MODEL;
     ks_status st = ks_params_check(params);
     if (st != KS_OK) return st;
+    if (!ks_sync_params_ok(&params->sync, model->n_ees)) return KS_ERR_PARAMS; /* a group of a missing EE */
     if (!ks_all_finite(theta, model->n_joints)) return KS_ERR_FEEDBACK_NONFINITE;
     pl->model = model;
     pl->params = *params;
     memset(pl->jw, 0, sizeof pl->jw); /* the entries of joints not upstream of an EE stay 0 */
     pl->full_report = false;
+    ks_lag_reset(&pl->sync.lag);
     ks_planner_reset(pl, theta);
     return KS_OK;
 }
@@ -106,8 +111,11 @@ ks_status ks_planner_init(ks_planner *pl, const ks_model *model, const ks_params
 ks_status ks_planner_set_params(ks_planner *pl, const ks_params *params)
 {
     ks_status st = ks_params_check(params);
-    if (st == KS_OK) pl->params = *params;
-    return st;
+    if (st == KS_OK && !ks_sync_params_ok(&params->sync, pl->model->n_ees)) st = KS_ERR_PARAMS;
+    if (st != KS_OK) return st;
+    pl->params = *params;
+    ks_sync_restart(&pl->sync);
+    return KS_OK;
 }
 
 void ks_planner_reset(ks_planner *pl, const float *theta)
@@ -118,6 +126,8 @@ void ks_planner_reset(ks_planner *pl, const float *theta)
     }
     pl->have_prev = false;
     for (int i = 0; i < KS_MAX_EES; i++) pl->target_cache[i].valid = 0;
+    ks_sync_restart(&pl->sync);
+    ks_lag_break(&pl->sync.lag);
 }
 
 /* No motion: repeat the previous command and forget the previous EE poses. */
@@ -125,6 +135,8 @@ static ks_status hold(ks_planner *pl, float *theta_cmd, ks_status why)
 {
     for (int j = 0; j < pl->model->n_joints; j++) theta_cmd[j] = pl->theta_cmd[j];
     pl->have_prev = false;
+    ks_sync_restart(&pl->sync);
+    ks_lag_break(&pl->sync.lag);
     return why;
 }
 
@@ -176,6 +188,58 @@ static int step_subbase(ks_planner *pl, float vhat[][6], float vbar[][6], float 
     return 0;
 }
 
+/* The sync method's step (ks_sync.h): with its lag compensation, planned from where each joint will be
+ * when this command starts acting (ks_lag_predict; when that is not the measured position, a period on:
+ * the kinematics redone there and the errors taken to the targets' next poses) and asking each joint for
+ * 1 / a of its share. dtheta is the step from the
+ * last command. 0 or -1. */
+static int step_sync(ks_planner *pl, const float *theta, const ks_frame *const *t_next, const float tp[][3],
+                     float d_err[][6], float d_ff[][6], float inv_len, float *dtheta)
+{
+    const ks_model *m = pl->model;
+    const ks_params *pr = &pl->params;
+    const int n = m->n_joints, ne = m->n_ees;
+    ks_lag *lag = &pl->sync.lag;
+    ks_lag_observe(lag, n, theta);
+    float base[KS_MAX_JOINTS], gain[KS_MAX_JOINTS];
+    bool predicted = false;
+    for (int j = 0; j < n; j++) {
+        base[j] = pr->sync.lag_comp ? ks_lag_predict(lag, j, theta[j]) : theta[j];
+        gain[j] = pr->sync.lag_comp ? ks_lag_fit_of(lag, j).gain : 1.0f;
+        predicted = predicted || base[j] != theta[j];
+    }
+    ks_frame measured[KS_MAX_EES];
+    if (predicted) {
+        for (int i = 0; i < ne; i++) measured[i] = pl->kin.ee[i];
+        ks_kin_fk(m, base, &pl->kin);
+        /* the joints get there a period on, when the target is at its next pose and then moves by what
+         * its last two periods' motions extrapolate to */
+        for (int i = 0; i < ne; i++) {
+            frame_diff(t_next[i], &pl->kin.ee[i], d_err[i]);
+            for (int k = 0; k < 6; k++) {
+                const float ff = d_ff[i][k];
+                if (pl->sync.have_ff) d_ff[i][k] = 2.0f * ff - pl->sync.ff_prev[i][k];
+                pl->sync.ff_prev[i][k] = ff;
+            }
+        }
+    } else {
+        for (int i = 0; i < ne; i++)
+            for (int k = 0; k < 6; k++) pl->sync.ff_prev[i][k] = d_ff[i][k];
+    }
+    pl->sync.have_ff = true;
+    ks_kin_task_jacobian(m, &pl->kin, inv_len, pl->jw);
+    const ks_sync_in in = {m, tp, (const float(*)[6])d_err, (const float(*)[6])d_ff, (const float(*)[KS_MAX_JOINTS])pl->jw,
+                           inv_len, pr->dt};
+    const int rc = ks_sync_step(&pr->sync, &pl->sync, &in, &pl->dls, dtheta);
+    if (predicted)
+        for (int i = 0; i < ne; i++) pl->kin.ee[i] = measured[i]; /* the next period's velocities are measured */
+    if (rc != 0) return -1;
+    ks_sync_limit_accel(&pr->sync, &pl->sync, n, pr->dt, dtheta);
+    for (int j = 0; j < n; j++) dtheta[j] = (base[j] - pl->theta_cmd[j]) + gain[j] * dtheta[j];
+    pl->report.progress = pl->sync.progress;
+    return 0;
+}
+
 ks_status ks_planner_step(ks_planner *pl, const float *theta, const ks_target *targets, float *theta_cmd)
 {
     const ks_model *m = pl->model;
@@ -187,26 +251,32 @@ ks_status ks_planner_step(ks_planner *pl, const float *theta, const ks_target *t
 
     ks_kin_fk(m, theta, &pl->kin);
     const float inv_len = 1.0f / pr->char_length;
-    const bool velocities = pl->have_prev && (pr->network || pl->full_report);
-    float e[KS_MAX_EES][6], dt_task[KS_MAX_EES][6], w[KS_MAX_EES];
+    const bool sync = pr->method == KS_METHOD_SYNC;
+    const bool network = pr->network && !sync;
+    const bool velocities = pl->have_prev && (network || pl->full_report);
+    /* per EE, SI: the error (target now - measured), the target's motion over the period, its position */
+    float d_err[KS_MAX_EES][6], d_ff[KS_MAX_EES][6], tp[KS_MAX_EES][3];
+    float e[KS_MAX_EES][6], w[KS_MAX_EES];
+    const ks_frame *t_next_of[KS_MAX_EES];
     for (int i = 0; i < ne; i++) {
         const ks_frame *s = &pl->kin.ee[i];
         ks_target_frames *tc = &pl->target_cache[i];
         const int k_now = target_frame(tc, &targets[i].now, -1);
         const ks_frame *t_now = &tc->frame[k_now];
         const ks_frame *t_next = &tc->frame[target_frame(tc, &targets[i].next, k_now)];
-        float d[6], v[6], tdot[6];
-        frame_diff(t_now, s, d);
-        weigh(m, inv_len, d, 1.0f, e[i]);
+        t_next_of[i] = t_next;
+        float v[6], tdot[6];
+        frame_diff(t_now, s, d_err[i]);
+        weigh(m, inv_len, d_err[i], 1.0f, e[i]);
         rep->err_norm[i] = ks_norm(e[i], b);
-        frame_diff(t_next, t_now, d);
-        weigh(m, inv_len, d, 1.0f, dt_task[i]);
+        frame_diff(t_next, t_now, d_ff[i]);
+        for (int k = 0; k < 3; k++) tp[i][k] = t_now->p[k];
         w[i] = 0.0f;
         for (int k = 0; k < 6; k++) rep->ee_vel[i][k] = 0.0f;
         if (velocities) {
             frame_diff(s, &pl->ee_prev[i], rep->ee_vel[i]);
             for (int k = 0; k < 6; k++) rep->ee_vel[i][k] /= pr->dt;
-            weigh(m, inv_len, d, 1.0f / pr->dt, tdot);
+            weigh(m, inv_len, d_ff[i], 1.0f / pr->dt, tdot);
             weigh(m, inv_len, rep->ee_vel[i], 1.0f, v);
             for (int k = 0; k < b; k++) v[k] -= tdot[k];
             w[i] = ks_norm(v, b);
@@ -219,7 +289,7 @@ ks_status ks_planner_step(ks_planner *pl, const float *theta, const ks_target *t
         }
     }
 
-    if (pr->network && pl->have_prev) {
+    if (network && pl->have_prev) {
         ks_network_gains(&pr->net, ne, w, rep->gain, rep->winner);
     } else {
         for (int i = 0; i < ne; i++) {
@@ -227,23 +297,32 @@ ks_status ks_planner_step(ks_planner *pl, const float *theta, const ks_target *t
             rep->winner[i] = false;
         }
     }
-    float vhat[KS_MAX_EES][6], vbar[KS_MAX_EES][6];
-    for (int i = 0; i < ne; i++) {
-        for (int k = 0; k < b; k++) {
-            vhat[i][k] = pr->mu * rep->gain[i] * e[i][k]; /* eq 28 */
-            vbar[i][k] = vhat[i][k] + dt_task[i][k];      /* eq 29 */
-        }
-    }
-    ks_kin_task_jacobian(m, &pl->kin, inv_len, pl->jw);
-
     float dtheta[KS_MAX_JOINTS];
-    int rc = (pr->method == KS_METHOD_TRADITIONAL) ? step_traditional(pl, vbar, dtheta)
+    int rc;
+    rep->progress = 0.0f;
+    if (sync) {
+        rc = step_sync(pl, theta, t_next_of, (const float(*)[3])tp, d_err, d_ff, inv_len, dtheta);
+    } else {
+        ks_kin_task_jacobian(m, &pl->kin, inv_len, pl->jw);
+        float vhat[KS_MAX_EES][6], vbar[KS_MAX_EES][6];
+        for (int i = 0; i < ne; i++) {
+            float dt_task[6];
+            weigh(m, inv_len, d_ff[i], 1.0f, dt_task);
+            for (int k = 0; k < b; k++) {
+                vhat[i][k] = pr->mu * rep->gain[i] * e[i][k]; /* eq 28 */
+                vbar[i][k] = vhat[i][k] + dt_task[k];         /* eq 29 */
+            }
+        }
+        rc = (pr->method == KS_METHOD_TRADITIONAL) ? step_traditional(pl, vbar, dtheta)
                                                    : step_subbase(pl, vhat, vbar, dtheta);
+    }
+    /* the paper's methods integrate their command (eq. 17); the sync method steps from the measured joints */
     if (rc != 0 || !ks_all_finite(dtheta, n)) return hold(pl, theta_cmd, KS_ERR_SOLVE);
 
     int clamped;
     rep->vel_scale = ks_limit_step(m, pr->dt, pl->theta_cmd, dtheta, pl->theta_carry, theta_cmd, &clamped);
     rep->clamped = (uint16_t)clamped;
+    if (sync) ks_lag_sent(&pl->sync.lag, n, theta_cmd);
     for (int j = 0; j < n; j++) pl->theta_cmd[j] = theta_cmd[j];
     for (int i = 0; i < ne; i++) pl->ee_prev[i] = pl->kin.ee[i];
     pl->have_prev = true;

@@ -10,8 +10,10 @@
 #include "ks_kin.h"
 #include "ks_network.h"
 #include "ks_segments.h"
+#include "ks_sync.h"
 
-typedef enum { KS_METHOD_TRADITIONAL = 0, KS_METHOD_SUBBASE = 1 } ks_method;
+/* The paper's two methods, and kinsync's synchrony law (ks_sync.h, docs/synchrony.md). */
+typedef enum { KS_METHOD_TRADITIONAL = 0, KS_METHOD_SUBBASE = 1, KS_METHOD_SYNC = 2 } ks_method;
 
 typedef enum {
     KS_OK = 0,
@@ -51,6 +53,7 @@ typedef struct {
     float char_length;          /* L (m): position rows are divided by L, rotation rows kept */
     float subbase_gain[KS_MAX_SEGMENTS]; /* eta of each shared segment, indexed like ks_segments */
     ks_network_params net;
+    ks_sync_params sync;        /* the sync method's (the network takes no part in it) */
 } ks_params;
 
 /* What one period computed, for telemetry and logs (weighted task units). The fields marked "full"
@@ -65,6 +68,7 @@ typedef struct {
     float ee_vel[KS_MAX_EES][6];  /* full: measured EE velocities v_i (m/s, rad/s), 0 on the first period */
     float vel_scale;              /* uniform scale applied for velocity limits (1 = none) */
     uint16_t clamped;             /* joints clamped at a position limit this period */
+    float progress;               /* sync: the shared progress s after this period (1: no plan running); else 0 */
 } ks_report;
 
 typedef struct {
@@ -78,6 +82,7 @@ typedef struct {
     bool full_report;                /* compute the report-only fields too (false after init) */
     ks_report report;
     ks_target_frames target_cache[KS_MAX_EES]; /* the last two target poses of each EE and their frames */
+    ks_sync_state sync;              /* the sync method's plan and drive lag estimate */
     /* scratch for one period */
     ks_kin kin;
     float jw[6 * KS_MAX_EES][KS_MAX_JOINTS]; /* weighted stacked task Jacobian (ks_task_jacobian), zeroed at init */
@@ -93,7 +98,8 @@ ks_status ks_params_check(const ks_params *params);
 /* Binds model and params, finds the segments, starts the command at theta (measured). */
 ks_status ks_planner_init(ks_planner *pl, const ks_model *model, const ks_params *params, const float *theta);
 
-/* Replaces the parameters (method, network, gains) between periods; keeps the command. */
+/* Replaces the parameters (method, network, gains) between periods; keeps the command, the sync method
+ * plans anew. */
 ks_status ks_planner_set_params(ks_planner *pl, const ks_params *params);
 
 /* Restarts integration from measured theta and forgets the previous EE poses. */

@@ -38,13 +38,18 @@ FrameMotion read_frame(const Field &f)
     fm.start = read_task_pose(o.req("start"));
     auto mf = o.opt("motion");
     if (!mf) return fm;  // a fixed frame
-    Object m = mf->object("a motion {axis, rot_rate, lin_vel, period}", {"axis", "rot_rate", "lin_vel", "period"});
+    Object m = mf->object("a motion {axis, rot_rate, lin_vel, period, profile}",
+                          {"axis", "rot_rate", "lin_vel", "period", "profile"});
     Field af = m.req("axis");
     fm.axis = af.vec3("a unit axis [x, y, z]");
     if (std::fabs(fm.axis.norm() - 1.0) > kUnitTol) af.fail("a unit axis [x, y, z] (norm 1 within 1e-6)", "norm " + num(fm.axis.norm()));
     fm.rot_rate = m.req("rot_rate").number("a rotation rate (rad/s)");
     fm.lin_vel = m.req("lin_vel").vec3("a linear velocity [vx, vy, vz] (m/s)");
     fm.period = m.req("period").number("a period > 0 (s; leave out motion for a fixed frame)", [](double x) { return x > 0; });
+    if (auto pf = m.opt("profile")) {
+        const char *what = "a motion profile \"triangle\", \"minjerk\" or \"cosine\"";
+        if (!parse_motion_profile(pf->string(what), fm.profile)) pf->fail(what);
+    }
     return fm;
 }
 
@@ -106,6 +111,25 @@ void read_ees(const Field &f, int robot_ees, TaskMotion &task)
     }
 }
 
+// couplings: frames that are parts of one object (the pliers' two handles), each frame in one at most
+std::vector<std::vector<int>> read_couplings(const Field &f, long nf)
+{
+    const std::string frame_id = "an object frame id 0.." + std::to_string(nf - 1);
+    std::vector<std::vector<int>> all;
+    std::vector<bool> used(static_cast<size_t>(nf), false);
+    for (const Field &c : f.array(1, nf, "an array of couplings, each an array of 2.." + std::to_string(nf) + " frame ids")) {
+        std::vector<int> frames;
+        for (const Field &v : c.array(2, nf, "a coupling: an array of 2.." + std::to_string(nf) + " frame ids")) {
+            const int id = int(v.integer(0, nf - 1, frame_id));
+            if (used[static_cast<size_t>(id)]) v.fail(frame_id + " that no other coupling names (each frame is in one object)");
+            used[static_cast<size_t>(id)] = true;
+            frames.push_back(id);
+        }
+        all.push_back(frames);
+    }
+    return all;
+}
+
 std::vector<float> read_start(const Field &f, int robot_joints)
 {
     std::string what = robot_joints > 0 ? "an array of " + count_of(robot_joints, "joint positions (the robot's joints, rad)")
@@ -131,7 +155,7 @@ TaskFile read_task(const std::string &path, int robot_joints, int robot_ees)
     nlohmann::json root = jsonf::parse_file(path);
     Object o = Field(&root, "", path).object("a task object (docs/tasks.md)",
                                              {"name", "description", "robot", "frames", "ees", "start", "duration",
-                                              "pose_rate", "reach", "sim", "firmware", "vision"});
+                                              "pose_rate", "reach", "sim", "firmware", "vision", "couplings"});
     TaskFile t;
     t.path = path;
     t.name = read_name(o.req("name"));
@@ -140,6 +164,7 @@ TaskFile read_task(const std::string &path, int robot_joints, int robot_ees)
     for (const Field &f : o.req("frames").array(1, KS_LINK_MAX_FRAMES, "an array of 1.." + count_of(KS_LINK_MAX_FRAMES, "object frames")))
         t.task.frames.push_back(read_frame(f));
     read_ees(o.req("ees"), robot_ees, t.task);
+    if (auto c = o.opt("couplings")) t.task.couplings = read_couplings(*c, static_cast<long>(t.task.frames.size()));
     t.start = read_start(o.req("start"), robot_joints);
     t.task.duration = o.req("duration").number("a task duration in (0, 1e7] (s)", [](double x) { return x > 0 && x <= 1e7; });
     t.rate_hz = o.req("pose_rate").number("a pose rate in [0.1, 1000] (Hz)", [](double x) { return x >= kPoseRateMinHz && x <= kPoseRateMaxHz; });

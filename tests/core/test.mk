@@ -1,5 +1,5 @@
 # tests/core: planner behaviour (network, segments, limits, statuses), ASan + UBSan build.
-CORE_TESTS := test_network test_segments test_limits test_planner
+CORE_TESTS := test_network test_segments test_limits test_planner test_profile test_lag test_sync
 CORE_TEST_BINS := $(patsubst %,$(BUILD)/san/tests/core/%,$(CORE_TESTS))
 SAN_LINK := -fsanitize=address,undefined
 

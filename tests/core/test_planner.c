@@ -109,18 +109,18 @@ static void test_bad_model(void **state)
     assert_int_equal(ks_planner_init(&pl, dual(), &p, q), KS_ERR_FEEDBACK_NONFINITE);
 }
 
-/* A moving target, both methods, network on and off: a planner whose target-frame cache is emptied
+/* A moving target, the paper's methods with the network on and off and the sync method: a planner whose target-frame cache is emptied
  * before every period, and one without the report-only fields, command bit for bit what a planner
  * with the cache and the full report commands; the report-only fields are 0 when not asked for. */
 static void test_cache_and_report_change_nothing(void **state)
 {
     (void)state;
     static ks_planner ref, nocache;
-    for (int c = 0; c < 4; c++) {
+    for (int c = 0; c < 5; c++) {
         ks_params p;
         float q[KS_MAX_JOINTS], cmd[3][KS_MAX_JOINTS];
         start(&p, q);
-        p.method = (c & 1) ? KS_METHOD_TRADITIONAL : KS_METHOD_SUBBASE;
+        p.method = (c == 4) ? KS_METHOD_SYNC : (c & 1) ? KS_METHOD_TRADITIONAL : KS_METHOD_SUBBASE;
         p.network = (c & 2) != 0;
         assert_int_equal(ks_planner_set_params(&pl, &p), KS_OK);
         ref = pl;

@@ -1,5 +1,5 @@
 /* libFuzzer harness: the planner (firmware/core) with arbitrary feedback and targets, non-finite ones
- * included, and arbitrary parameters. The input: robot, method and network, parameters, the start
+ * included, and arbitrary parameters. The input: robot, method (the sync method's options too) and network, parameters, the start
  * position, then periods (feedback per joint, targets per EE, now and next); each value is either a
  * perturbation of a plausible one (the last command, the EEs where the command puts them) or raw float
  * bits (NaN, infinities, 1e38...). Invariants: the command is never NaN or infinite; a step refused for
@@ -28,8 +28,15 @@ static float pick(fz_input *in, float near, float scale)
 static void params_from(fz_input *in, ks_params *p)
 {
     uint8_t mode = fz_u8(in);
-    p->method = (mode & 1) ? KS_METHOD_SUBBASE : KS_METHOD_TRADITIONAL;
+    p->method = (mode & 4) ? KS_METHOD_SYNC : (mode & 1) ? KS_METHOD_SUBBASE : KS_METHOD_TRADITIONAL;
     p->network = (mode & 2) != 0;
+    p->sync.lag_comp = (mode & 8) == 0;
+    p->sync.profile = (mode & 16) ? KS_PROFILE_COSINE : KS_PROFILE_MINJERK;
+    p->sync.group[0] = p->sync.group[1] = (mode & 32) ? 1 : 0; /* every robot has two EEs at least */
+    p->sync.accel_limit = pick(in, p->sync.accel_limit, 10.0f);
+    p->sync.damping = pick(in, p->sync.damping, 1e-3f);
+    p->sync.gain = pick(in, p->sync.gain, 0.5f);
+    p->sync.integral = pick(in, p->sync.integral, 0.5f);
     p->mu = pick(in, p->mu, 0.05f);
     p->lambda = pick(in, p->lambda, 0.01f);
     p->dt = pick(in, p->dt, 0.02f);

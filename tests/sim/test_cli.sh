@@ -40,7 +40,20 @@ for tau in 0 -1 abc 5s 1e999 nan 11 ''; do
   expect 2 "--tau '$tau' is not a time constant in (0, 10] s" "${QUICK[@]}" --joints lag --tau "$tau" --out "$tmp/tau"
 done
 [ -e "$tmp/tau" ] && fail "a bad --tau wrote $tmp/tau"
-expect 2 "--joints takes ideal or lag, not 'fast'" --joints fast
+for jm in fast ideal-slow-arm lag-slow; do
+  expect 2 "--joints takes ideal, lag, csp, lag-slow-arm or csp-slow-arm, not '$jm'" --joints "$jm"
+done
+expect 2 "--motion takes triangle, minjerk or cosine, not 'sine'" --motion sine
+for v in -1 abc 101 nan ''; do
+  expect 2 "--speed-limit '$v' is not a joint speed in [0, 100] rad/s" --speed-limit "$v"
+done
+# a variant's outputs are named after what differs from the defaults
+checks=$((checks + 1))
+if "$SIM" --scenario pliers --combination sync --joints csp-slow-arm --motion minjerk --out "$tmp/v" >"$tmp/out" 2>"$tmp/err" &&
+   [ -s "$tmp/v/pliers/sync-csp-slow-arm+minjerk/log.csv" ] &&
+   python3 -c 'import json, sys; r = json.load(open(sys.argv[1]))[0]; assert (r["joints"], r["motion"]) == ("csp-slow-arm", "minjerk")' \
+     "$tmp/v/results-csp-slow-arm+minjerk.json"; then :
+else fail "a variant's outputs: $(cat "$tmp/out" "$tmp/err")"; fi
 
 # ---- task durations (2e8 s overflowed an int: nothing was simulated, and the exit status was 0) ------
 # task FILE SED: host/tasks/carry.json edited by SED, as FILE

@@ -2,7 +2,8 @@
 """Report of a kinsync-sim run: paper-style PNG plots, an HTML page and reproduction.json.
 
 usage: sim_report.py SIM_DIR REPORT_DIR
-Reads SIM_DIR/results.json (and results-lag.json when present) and each run's log.csv.
+Reads SIM_DIR/results.json (and results-lag.json when present) and each run's log.csv; the synchrony
+table and plots (synchrony_report.py) from every SIM_DIR/results*.json.
 """
 import json
 import os
@@ -15,6 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from paper_panels import n_ees, n_joints, plot_paper_panels, save  # noqa: E402
+from synchrony_report import plot_arrival, plot_internal, synchrony, variants  # noqa: E402
 
 COMBOS = ["traditional", "subbase", "traditional+network", "subbase+network"]
 COLORS = ["tab:blue", "tab:orange", "tab:green", "tab:red"]
@@ -191,8 +193,13 @@ def main():
         missing = [c for c in COMBOS if c not in runs]
         if missing:
             fail(f"{sim_dir}/results.json: scenario {scenario} lacks {', '.join(missing)}; run all combinations")
-        logs = {c: load_log(runs[c]) for c in COMBOS}
+        methods = COMBOS + [c for c in runs if c not in COMBOS]  # and kinsync's own (sync)
+        logs = {c: load_log(runs[c]) for c in methods}
         print(f"report: {scenario}", flush=True)
+        figures.append((f"{scenario}: arrival, every method", plot_arrival(scenario, runs, logs, methods, out_dir)))
+        if all(runs[c]["metrics"]["synchrony"]["internal_error"] for c in methods):
+            figures.append((f"{scenario}: internal error of the held object, every method",
+                            plot_internal(scenario, runs, logs, methods, out_dir)))
         if scenario == "three_arm_reach":
             figures.append(("three_arm_15 static reach: error norms", plot_static_comparison(runs, logs, out_dir)))
             for combo in ("traditional", "subbase+network"):
@@ -208,7 +215,9 @@ def main():
         figures.append((f"{run['robot']} {run['scenario']}: {run['combination']} with lagging joints",
                         plot_task_paper_style(run["scenario"], run, load_log(run), out_dir)))
     with open(os.path.join(out_dir, "reproduction.json"), "w") as f:
-        json.dump(reproduction(results), f, indent=2)
+        rep = reproduction(results)
+        rep["synchrony"] = synchrony(variants(sim_dir, load_results))
+        json.dump(rep, f, indent=2)
         f.write("\n")
     write_html(out_dir, summary_rows(results + lag), figures)
     print(f"report: {os.path.join(out_dir, 'index.html')}")

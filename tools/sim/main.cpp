@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
 #include <string>
 
 #include "output.hpp"
@@ -21,15 +23,35 @@ void usage(std::FILE *f)
 {
     std::fprintf(f,
                  "usage: kinsync-sim [--scenario NAME|all | --task FILE] [--combination NAME|all]\n"
-                 "                   [--joints ideal|lag] [--tau SECONDS] [--out DIR]\n"
+                 "                   [--joints MODEL] [--tau SECONDS] [--motion PROFILE] [--speed-limit RAD_S]\n"
+                 "                   [--out DIR]\n"
                  "Runs the scenarios (three_arm_reach, and the task files carry, pliers, rudder, wrench of\n"
                  "host/tasks/, or of $KINSYNC_TASKS when set), or the task file FILE, with the planner\n"
-                 "combinations (traditional, subbase, traditional+network, subbase+network) and writes\n"
-                 "DIR/<scenario>/<combination>/log.csv per run and DIR/results.json (default DIR: build/sim).\n"
+                 "combinations (traditional, subbase, traditional+network, subbase+network, sync) and writes\n"
+                 "DIR/<scenario>/<combination>[-VARIANT]/log.csv per run and DIR/results[-VARIANT].json\n"
+                 "(default DIR: build/sim). MODEL: how the joints follow (ideal, lag, csp, lag-slow-arm,\n"
+                 "csp-slow-arm; tools/sim/joint_model.hpp); PROFILE: every object frame's motion profile instead\n"
+                 "of the task file's (triangle, minjerk, cosine); RAD_S: the sync method's joint speed limit\n"
+                 "(0: the joints' own). VARIANT names what differs from the defaults, e.g. csp-slow-arm+minjerk.\n"
                  "A task phase is at most %d periods (its duration / sim.dt + 1).\n"
                  "Exit status: 0 done; 1 a run that fails or an output that cannot be written (the message\n"
                  "names it; a partial file is removed); 2 a bad option or task file (nothing is written).\n",
                  ks::kMaxTaskPeriods);
+}
+
+json synchrony_json(const ks::SynchronyMetrics &s)
+{
+    json arrival = json::array();
+    for (const auto &v : s.arrival) arrival.push_back(v ? json(*v) : json(nullptr));
+    json internal = nullptr;
+    if (s.internal)
+        internal = {{"max_mm", s.internal->max_mm}, {"rms_mm", s.internal->rms_mm}, {"max_mrad", s.internal->max_mrad},
+                    {"rms_mrad", s.internal->rms_mrad}};
+    return {{"arrival_periods", arrival},
+            {"arrival_spread", s.arrival_spread ? json(*s.arrival_spread) : json(nullptr)},
+            {"peak_joint_speed", s.peak_joint_speed},
+            {"peak_joint_accel", s.peak_joint_accel},
+            {"internal_error", internal}};
 }
 
 json metrics_json(const ks::RunMetrics &r)
@@ -45,7 +67,8 @@ json metrics_json(const ks::RunMetrics &r)
             {"periods_to_1e-3", ptt},
             {"max_pos_err_m", r.max_pos_err},
             {"max_rot_err_rad", r.max_rot_err},
-            {"max_velocity_error_gap", r.max_velocity_error_gap}};
+            {"max_velocity_error_gap", r.max_velocity_error_gap},
+            {"synchrony", synchrony_json(r.synchrony)}};
 }
 
 }  // namespace
@@ -53,6 +76,8 @@ json metrics_json(const ks::RunMetrics &r)
 int main(int argc, char **argv)
 {
     std::string scenario = "all", combination = "all", out = "build/sim", task_file;
+    std::optional<ks::MotionProfile> motion;
+    float speed_limit = 0.0f;
     ks::JointModel jm;
     for (int a = 1; a < argc; a++) {
         std::string opt = argv[a];
@@ -67,6 +92,23 @@ int main(int argc, char **argv)
         else if (opt == "--task") task_file = value();
         else if (opt == "--combination") combination = value();
         else if (opt == "--out") out = value();
+        else if (opt == "--motion") {
+            std::string v = value();
+            ks::MotionProfile mp;
+            if (!ks::parse_motion_profile(v, mp)) {
+                std::fprintf(stderr, "kinsync-sim: --motion takes triangle, minjerk or cosine, not '%s'\n", v.c_str());
+                return 2;
+            }
+            motion = mp;
+        } else if (opt == "--speed-limit") {
+            std::string v = value();
+            char *end = nullptr;
+            speed_limit = std::strtof(v.c_str(), &end);
+            if (end == v.c_str() || *end != '\0' || !(speed_limit >= 0.0f && speed_limit <= 100.0f)) {
+                std::fprintf(stderr, "kinsync-sim: --speed-limit '%s' is not a joint speed in [0, 100] rad/s\n", v.c_str());
+                return 2;
+            }
+        }
         else if (opt == "--tau") {
             std::string v = value();
             char *end = nullptr;
@@ -78,11 +120,11 @@ int main(int argc, char **argv)
         }
         else if (opt == "--joints") {
             std::string v = value();
-            if (v != "ideal" && v != "lag") {
-                std::fprintf(stderr, "kinsync-sim: --joints takes ideal or lag, not '%s'\n", v.c_str());
+            if (!ks::parse_joint_model(v, jm)) {
+                std::fprintf(stderr, "kinsync-sim: --joints takes ideal, lag, csp, lag-slow-arm or csp-slow-arm, not '%s'\n",
+                             v.c_str());
                 return 2;
             }
-            jm.kind = v == "lag" ? ks::JointModel::Lag : ks::JointModel::Ideal;
         } else if (opt == "--help" || opt == "-h") {
             usage(stdout);
             return 0;
@@ -99,7 +141,12 @@ int main(int argc, char **argv)
     std::vector<ks::Scenario> scenarios;
     try {
         scenarios = task_file.empty() ? ks::all_scenarios() : std::vector<ks::Scenario>{ks::task_scenario(task_file)};
-        for (const auto &sc : scenarios) ks::task_periods(sc);  // refused before anything runs
+        for (auto &sc : scenarios) {
+            ks::task_periods(sc);  // refused before anything runs
+            if (motion)
+                for (auto &f : sc.task.frames) f.profile = *motion;
+            sc.params.sync.speed_limit = speed_limit;
+        }
     } catch (const ks::TaskFileError &e) {
         std::fprintf(stderr, "kinsync-sim: %s\n", e.what());
         return 2;
@@ -116,10 +163,17 @@ int main(int argc, char **argv)
     }
 
     json runs = json::array();
-    std::string joints = jm.kind == ks::JointModel::Lag ? "lag" : "ideal";
+    const std::string joints = jm.name();
+    std::string variant = joints == "ideal" ? "" : joints;
+    if (motion) variant += (variant.empty() ? "" : "+") + std::string(ks::motion_profile_name(*motion));
+    if (speed_limit > 0.0f) {
+        std::ostringstream v;
+        v << (variant.empty() ? "speed" : "+speed") << speed_limit;
+        variant += v.str();
+    }
     for (size_t n = 0; n < todo.size(); n++) {
         const auto &[sc, c] = todo[n];
-        fs::path dir = fs::path(out) / sc.name / (joints == "ideal" ? c.name : c.name + "-lag");
+        fs::path dir = fs::path(out) / sc.name / (variant.empty() ? c.name : c.name + "-" + variant);
         auto t0 = std::chrono::steady_clock::now();
         ks::RunMetrics r;
         try {
@@ -145,12 +199,14 @@ int main(int argc, char **argv)
                         {"robot", sc.robot},
                         {"combination", c.name},
                         {"joints", joints},
+                        {"motion", motion ? json(ks::motion_profile_name(*motion)) : json("task file")},
+                        {"speed_limit", speed_limit},
                         {"dt", sc.params.dt},
                         {"char_length", sc.params.char_length},
                         {"log", (dir / "log.csv").string()},
                         {"metrics", metrics_json(r)}});
     }
-    fs::path res = fs::path(out) / (joints == "ideal" ? "results.json" : "results-lag.json");
+    fs::path res = fs::path(out) / (variant.empty() ? "results.json" : "results-" + variant + ".json");
     try {
         ks::write_output(res, runs.dump(2) + "\n");
     } catch (const ks::OutputError &e) {

@@ -18,7 +18,8 @@ Scenario three_arm_reach()
     const double deg[15] = {-5, 5, 5, 30, 20, 20, 20, -70, 20, 20, 20, 10, 10, 20, 20};
     for (double d : deg) s.start.push_back(static_cast<float>(d * kDeg));
     const double xyphi[3][3] = {{2.49, 2.79, 1.536}, {5.0, -0.70, 1.536}, {4.49, 1.50, 1.536}};
-    s.task.frames.push_back(FrameMotion{});  // the object, fixed at the base origin
+    s.task.frames.push_back(FrameMotion{});  // the base, fixed: it places the targets, nobody holds it
+    s.task.holds = false;
     for (const auto &t : xyphi)
         s.task.grasps.push_back(grasp_at(s.task, 0, pose_from_rotvec({t[0], t[1], 0}, {0, 0, t[2]})));
     s.reach_periods_max = 0;
@@ -65,6 +66,7 @@ const std::vector<Combination> &combinations()
         {"subbase", KS_METHOD_SUBBASE, false},
         {"traditional+network", KS_METHOD_TRADITIONAL, true},
         {"subbase+network", KS_METHOD_SUBBASE, true},
+        {"sync", KS_METHOD_SYNC, false},
     };
     return all;
 }

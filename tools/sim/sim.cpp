@@ -63,7 +63,7 @@ int task_periods(const Scenario &sc)
     return static_cast<int>(periods);
 }
 
-RunMetrics run(const Scenario &sc, const Combination &c, const JointModel &jm, std::FILE *csv)
+RunMetrics run(const Scenario &sc, const Combination &c, JointModel jm, std::FILE *csv)
 {
     const ks_model *m = ks_robot_find(sc.robot.c_str());
     if (!m) throw std::runtime_error("unknown robot '" + sc.robot + "' (not generated from firmware/robots/)");
@@ -73,6 +73,8 @@ RunMetrics run(const Scenario &sc, const Combination &c, const JointModel &jm, s
     ks_params p = sc.params;
     p.method = c.method;
     p.network = c.network;
+    const std::vector<int> groups = sc.task.ee_groups();
+    for (size_t i = 0; i < groups.size() && i < KS_MAX_EES; i++) p.sync.group[i] = static_cast<uint8_t>(groups[i]);
     auto pl = std::make_unique<ks_planner>();
     std::vector<float> q = sc.start;
     ks_status st = ks_planner_init(pl.get(), m, &p, q.data());
@@ -90,6 +92,10 @@ RunMetrics run(const Scenario &sc, const Combination &c, const JointModel &jm, s
     std::vector<int> last_bad(ne, -1);
     int task_k0 = is_static ? 0 : -1;
     if (csv) csv_header(csv, *m);
+    jm.reset(*m, q);
+    SynchronyMeter meter(sc.task.ee_groups(), dt);
+    std::vector<float> err_norm(ne);
+    std::vector<Eigen::Isometry3d> ee_pose(ne), target_pose(ne);
 
     std::vector<float> cmd(m->n_joints);
     ks_target tg[KS_MAX_EES];
@@ -116,6 +122,9 @@ RunMetrics run(const Scenario &sc, const Combination &c, const JointModel &jm, s
             double ep = (t.translation() - s.translation()).norm();
             double er = Eigen::AngleAxisd(t.linear() * s.linear().transpose()).angle();
             if (rep.err_norm[i] >= 1e-3f) last_bad[i] = k;
+            err_norm[i] = rep.err_norm[i];
+            ee_pose[i] = s;
+            target_pose[i] = t;
             if (rep.err_norm[i] >= sc.reach_tol) all_within = false;
             if (in_task) {
                 r.max_pos_err[i] = std::max(r.max_pos_err[i], ep);
@@ -137,6 +146,7 @@ RunMetrics run(const Scenario &sc, const Combination &c, const JointModel &jm, s
             std::fprintf(csv, "\n");
         }
         if (in_task) r.max_velocity_error_gap = std::max(r.max_velocity_error_gap, double(wmax - wmin));
+        meter.period(in_task && !is_static, q, err_norm, ee_pose, target_pose);
         jm.advance(*m, dt, cmd.data(), q);
         r.periods = k + 1;
         if (!in_task && (all_within || k + 1 >= sc.reach_periods_max)) {
@@ -146,6 +156,7 @@ RunMetrics run(const Scenario &sc, const Combination &c, const JointModel &jm, s
         }
     }
     if (is_static) r.reach_converged = true;
+    r.synchrony = meter.result();
     for (int i = 0; i < ne; i++)
         if (last_bad[i] + 1 < r.periods) r.periods_to_tol[i] = last_bad[i] + 1;
     return r;

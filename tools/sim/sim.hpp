@@ -7,6 +7,7 @@
 
 #include "joint_model.hpp"
 #include "scenarios.hpp"
+#include "synchrony.hpp"
 
 namespace ks {
 
@@ -21,6 +22,7 @@ struct RunMetrics {
     std::vector<double> max_pos_err;            // task phase, m
     std::vector<double> max_rot_err;            // task phase, rad
     double max_velocity_error_gap = 0.0;        // task phase: max over periods of max_i w_i - min_i w_i
+    SynchronyMetrics synchrony;                 // arrival, joint speed and acceleration, internal error
 };
 
 // Pose as the planner takes it (float position and rotation vector), and back.
@@ -34,6 +36,6 @@ constexpr int kMaxTaskPeriods = 10000000;
 int task_periods(const Scenario &sc);
 
 // Runs scenario sc with combination c; writes one CSV row per period to csv when not null.
-RunMetrics run(const Scenario &sc, const Combination &c, const JointModel &jm, std::FILE *csv);
+RunMetrics run(const Scenario &sc, const Combination &c, JointModel jm, std::FILE *csv);
 
 }  // namespace ks

@@ -21,9 +21,11 @@ $(GRASPIK): $(call objs,rel,tools/sim/graspik.cpp $(filter-out tools/sim/main.cp
 
 ALL_TARGETS += $(SIM) $(GRASPIK)
 .PHONY: sim
-# The paper's scenarios on the planner core, all four combinations, plus carry with lagging joints.
+# The paper's scenarios on the planner core, its four combinations and the sync method, with every joint
+# model and at the paper's own joint speed (tools/sim/sync_runs.sh, docs/synchrony.md).
 sim: $(SIM) | $(DEPS_STAMP)
+	rm -f $(BUILD)/sim/results*.json
 	$(SIM) --out $(BUILD)/sim
-	$(SIM) --scenario carry --combination subbase+network --joints lag --out $(BUILD)/sim
+	tools/sim/sync_runs.sh $(SIM) $(BUILD)/sim
 	$(PYTHON) tools/report/sim_report.py $(BUILD)/sim $(BUILD)/report
 	@echo "sim: open $(BUILD)/report/index.html (numbers: $(BUILD)/report/reproduction.json)"
