@@ -147,7 +147,15 @@ const Broken kBroken[] = {
      "ees[1].grasp.position: key given twice; expected each key once per object"},
     {"unknown key", "\"duration\":", "\"durations\":",
      "durations: unknown key; expected one of name, description, robot, frames, ees, start, duration, pose_rate, "
-     "reach, sim, firmware, vision"},
+     "reach, sim, firmware, vision, couplings"},
+    {"motion profile", "\"period\": 3.0}", "\"period\": 3.0, \"profile\": \"sine\"}",
+     "frames[0].motion.profile: expected a motion profile \"triangle\", \"minjerk\" or \"cosine\", got \"sine\""},
+    {"coupling of a missing frame", "\"ees\": [", "\"couplings\": [[0, 2]], \"ees\": [",
+     "couplings[0][1]: expected an object frame id 0..1, got 2"},
+    {"frame in two couplings", "\"ees\": [", "\"couplings\": [[0, 1], [1, 0]], \"ees\": [",
+     "couplings[1][0]: expected an object frame id 0..1 that no other coupling names (each frame is in one object), got 1"},
+    {"coupling of one frame", "\"ees\": [", "\"couplings\": [[0]], \"ees\": [",
+     "couplings[0]: expected a coupling: an array of 2..2 frame ids, got an array of 1 value"},
     {"unknown nested key", "{\"frame\": 0, \"grasp\"", "{\"frame\": 0, \"gras\"",
      "ees[0].gras: unknown key; expected one of frame, grasp"},
     {"missing key", "\"pose_rate\": 30,", "", "pose_rate: missing; expected a pose rate in [0.1, 1000] (Hz)"},
@@ -296,6 +304,47 @@ void whole_file_errors(void **)
     }
 }
 
+// The smooth motion profiles retime the triangle's path: the same ends and midpoint of each half period,
+// at rest at the start and at each reversal (finite differences), faster in between by their peak ratio.
+void motion_profiles(void **)
+{
+    ks::FrameMotion tri;
+    tri.rot_rate = 0.02;
+    tri.lin_vel = Eigen::Vector3d(0.004, 0, 0);
+    tri.period = 4.0;
+    const double h = 1e-6;
+    for (ks::MotionProfile p : {ks::MotionProfile::MinJerk, ks::MotionProfile::Cosine}) {
+        ks::FrameMotion sm = tri;
+        sm.profile = p;
+        for (double tau : {0.0, 1.0, 2.0, 3.0, 4.0, 6.0})  // the half period's ends and midpoints
+            assert_true((sm.at(tau).translation() - tri.at(tau).translation()).norm() < 1e-12);
+        for (double rev : {0.0, 2.0, 4.0}) {  // at rest where the triangle starts or reverses
+            const double v = (sm.at(rev + h).translation() - sm.at(std::max(0.0, rev - h)).translation()).norm() / (2 * h);
+            assert_true(v < 1e-6);
+        }
+        const double peak = (sm.at(1.0 + h).translation() - sm.at(1.0 - h).translation()).norm() / (2 * h);
+        const double want = (p == ks::MotionProfile::MinJerk ? 1.875 : M_PI / 2) * 0.004;
+        assert_true(std::fabs(peak - want) < 1e-6);
+    }
+    ks::MotionProfile q;
+    assert_true(ks::parse_motion_profile("minjerk", q) && q == ks::MotionProfile::MinJerk);
+    assert_false(ks::parse_motion_profile("Triangle", q));
+}
+
+// The sync method's groups: EEs on one frame hold one object, EEs on coupled frames too, a lone EE none.
+void ee_groups(void **)
+{
+    ks::TaskFile t = ks::load_task_for_robot(write_file("groups", kBase));
+    assert_true(t.task.ee_groups() == std::vector<int>({0, 0}));  // two frames, no coupling
+    t.task.couplings = {{0, 1}};
+    assert_true(t.task.ee_groups() == std::vector<int>({1, 1}));
+    assert_true(ks::load_task_for_robot(ks::task_path("carry")).task.ee_groups() == std::vector<int>({1, 1}));
+    assert_true(ks::load_task_for_robot(ks::task_path("pliers")).task.ee_groups() == std::vector<int>({1, 1}));
+    assert_true(ks::load_task_for_robot(ks::task_path("wrench")).task.ee_groups() == std::vector<int>({0, 0}));
+    t.task.holds = false;  // a frame that only places targets
+    assert_true(t.task.ee_groups() == std::vector<int>({0, 0}));
+}
+
 // tools/sim/scenarios.cpp before the task files: carry = dual_arm_task("carry", 5.0, centre, t1, t2, grasp)
 void carry_equals_old_values(void **)
 {
@@ -349,7 +398,7 @@ int main(void)
         cmocka_unit_test(shipped_files_load),   cmocka_unit_test(base_file_loads),
         cmocka_unit_test(broken_files),         cmocka_unit_test(plain_text_accepted),
         cmocka_unit_test(whole_file_bytes),     cmocka_unit_test(whole_file_errors),
-        cmocka_unit_test(carry_equals_old_values), cmocka_unit_test(paper_starts_equal_old_values),
+        cmocka_unit_test(carry_equals_old_values), cmocka_unit_test(motion_profiles), cmocka_unit_test(ee_groups), cmocka_unit_test(paper_starts_equal_old_values),
     };
     int rc = cmocka_run_group_tests(tests, nullptr, nullptr);
     std::string rm = "rm -rf " + g_dir;
