@@ -61,7 +61,7 @@ fi
 # three runs of speed_loop there, idle): every "up to S s" wait and every scenario limit is multiplied
 # by HIL_SLOW_PM / 1000, between 1 and 3. CI machines ran the same rig up to 1.8x slower; what a
 # scenario asserts is counted in control periods and frames, not in seconds, and does not scale.
-HIL_REF_LOOP_MS=${HIL_REF_LOOP_MS:-1000}
+HIL_REF_LOOP_MS=${HIL_REF_LOOP_MS:-700}
 speed_loop() { local i t=$(ms); for ((i = 0; i < 20000; i++)); do :; done; echo $(( $(ms) - t )); }
 loops=$( { speed_loop; speed_loop; speed_loop; } | sort -n | tr '\n' ' ')
 loop_ms=$(echo "$loops" | awk '{ print $2 }')
