@@ -13,6 +13,7 @@ three_arm_15  traditional                  5808         7235     0.80
 three_arm_15  subbase                      3474
 dual_arm_13   traditional                  1262         6317     0.20
 dual_arm_13   subbase                      3545
+dual_arm_13   sync                         1515
 """
 PIN = """robot           ours ns Pin double ns Pin float ns  ours/Pin-d  ours/Pin-f max |diff|
 three_arm_15       6136          3765         3478        1.63        1.76    7.3e-07
@@ -22,6 +23,8 @@ IMAGE = """method       network  instructions  (SysTick)  est. cycles  est. us a
 traditional  off             15001      15000        75137                 447      4.5%    44.7%
 traditional  on              46203      46196        75687                 451      4.5%    45.1%
 subbase      off              9999       9990        67788                 404      4.0%    40.4%
+sync         off             18002      18000        80000                 476      4.8%    47.6%
+sync / traditional (network off): 1.20 in instructions, 1.06 in estimated cycles
 """
 DLS = """dual_arm_13, lambda 0.01, L 0.001 m (carry simulator)
   ks_dls_solve                   5.7e-08             3.3e-07             5.1e-07             1.3e-06             7.9e-07
@@ -68,6 +71,10 @@ def main():
     check(r[1] == "15,001" and r[3] == "no", f"traditional with network off, 15,001 > 15,000: {r}")
     r = row(out, "dual_arm_13 subbase period on the STM32F405")
     check(r[1] == "9,999" and r[3] == "yes", f"sub-base 9,999 <= 10,000: {r}")
+    r = row(out, "dual_arm_13 sync period / traditional, x86")
+    check(r[1].startswith("1.20 (1515 ns / 1262 ns)") and r[3] == "no", f"sync / traditional 1515 / 1262 = 1.2005 is not met: {r}")
+    r = row(out, "dual_arm_13 sync period / traditional on the STM32F405")
+    check(r[1] == "1.20" and r[3] == "yes", f"sync / traditional on the image 1.20 is met: {r}")
     r = row(out, "float DLS step")
     check(r[1] == "2.5e-06" and r[3] == "yes", f"worst singular class over both robots, not the near-singular random column: {r}")
 

@@ -101,6 +101,8 @@ int bench()
             ks_params p = sc.params;
             p.method = c.method;
             p.network = c.network;
+            const std::vector<int> groups = sc.task.ee_groups();  // the sync method's held objects
+            for (size_t i = 0; i < groups.size() && i < KS_MAX_EES; i++) p.sync.group[i] = static_cast<uint8_t>(groups[i]);
             bool baseline = c.method == KS_METHOD_TRADITIONAL && !c.network;
             KdlPlanner kp(rt, p);
             std::vector<double> ours, kdl;

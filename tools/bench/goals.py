@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""make bench, last: the performance goals of the planner period (issue 12) from what this run's tools
+"""make bench, last: the performance goals of the planner period (issues 12 and 13) from what this run's tools
 printed into DIR: host.txt (kinsync-bench: ours and KDL), pinocchio.txt (kinsync-bench-pinocchio),
 image.txt (image_bench.py: instructions on the STM32F405 image) and dls.txt (kinsync-dls-study: the float
 DLS step against a long-double reference). Every number comes from this one run; a line a tool did not
@@ -57,6 +57,15 @@ def measures(folder):
         m = find(image, il, rf"^{method}\s+off\s+(\d+)\s+", f"the image's {method} period (network off)")
         n = int(m.group(1))
         rows.append((f"dual_arm_13 {method} period on the STM32F405 image, instructions", f"{n:,}", n, bound))
+    # the sync method's period against the traditional one's (issue 13: at most 1.2x)
+    k = find(host, hl, rf"^dual_arm_13\s+traditional\s+{NUM}\s+", "dual_arm_13's traditional period")
+    s = find(host, hl, rf"^dual_arm_13\s+sync\s+{NUM}\s*$", "dual_arm_13's sync period")
+    ratio = float(s.group(1)) / float(k.group(1))
+    rows.append(("dual_arm_13 sync period / traditional, x86 -O2",
+                 f"{ratio:.2f} ({float(s.group(1)):.0f} ns / {float(k.group(1)):.0f} ns)", ratio, 1.2))
+    m = find(image, il, rf"^sync / traditional \(network off\): {NUM} in instructions", "the sync / traditional ratio")
+    rows.append(("dual_arm_13 sync period / traditional on the STM32F405 image, instructions", m.group(1),
+                 float(m.group(1)), 1.2))
     worst = None
     for i, line in enumerate(dl):
         if line.strip().startswith("ks_dls_solve"):

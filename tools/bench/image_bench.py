@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """make bench, on the target: runs kinsync-stm32f405-bench in qemu-system-arm (netduinoplus2) with
--icount shift=0 and prints, for dual_arm_13's four planner settings, the instructions of one period
-and an estimate of its cycles and time at 168 MHz; the stack and flash the image uses; the headroom
-at 100 Hz and 1 kHz; then the period per part: FK, Jacobians, DLS solve and limits, each re-run by
-the image on its own on the period's own inputs (target/bench_parts.c), and the rest of the period.
+-icount shift=0 and prints, for dual_arm_13's four planner settings of the paper and kinsync's sync
+method, the instructions of one period and an estimate of its cycles and time at 168 MHz (and the
+sync method's against the traditional one's); the stack and flash the image uses; the headroom
+at 100 Hz and 1 kHz; then, for the paper's settings, the period per part: FK, Jacobians, DLS solve and
+limits, each re-run by the image on its own on the period's own inputs (target/bench_parts.c), and the
+rest of the period.
 
 Two independent counts of the same instructions: the image's own SysTick around each step (with
 -icount shift=0 one instruction is 1 ns of virtual time, and SysTick counts 168 of every 1000), and
@@ -217,8 +219,11 @@ def main():
         m = LINE.match(l)
         if m:
             counts.setdefault((m[1], m[2]), {})[m[3] or "period"] = int(m[5])
-    if len(counts) != 4 or any(list(c) != ["period"] + PARTS + ["rest"] for c in counts.values()):
-        sys.exit("image_bench: the image did not report four runs and their parts:\n  " + "\n  ".join(bench))
+    runs = list(counts)
+    if len(runs) != 5 or any(list(counts[r]) != ["period"] + PARTS + ["rest"] for r in runs[:4]) \
+            or list(counts[runs[4]]) != ["period"] or runs[4][0] != "sync":
+        sys.exit("image_bench: the image did not report the paper's four runs with their parts and the sync method's "
+                 "period:\n  " + "\n  ".join(bench))
     steps_per_run = int(LINE.match(next(l for l in bench if LINE.match(l)))[4])
     with open(trace) as f:
         log = f.read().splitlines()
@@ -226,19 +231,25 @@ def main():
     steps = windows(log, tbs, begin, end)
     if not a.keep_trace:
         os.remove(trace)
-    per_step = 1 + len(PARTS)  # the period's bracket, then each part's (target/bench.h)
-    if len(steps) != 4 * steps_per_run * per_step:
-        sys.exit(f"image_bench: {len(steps)} brackets in the trace, not 4 runs x {steps_per_run} periods x {per_step}")
+    per_step = 1 + len(PARTS)  # the period's bracket, then each part's (target/bench.h); the sync method's: 1
+    if len(steps) != (4 * per_step + 1) * steps_per_run:
+        sys.exit(f"image_bench: {len(steps)} brackets in the trace, not 4 runs x {steps_per_run} periods x {per_step}"
+                 f" + {steps_per_run} sync periods")
     print(f"kinsync bench on the target: dual_arm_13, one planner period executed by "
           f"{os.path.basename(a.elf)} in qemu-system-arm (netduinoplus2, -icount shift=0), {steps_per_run} periods each")
     print(f"{'method':<12} {'network':<8} {'instructions':>12} {'(SysTick)':>10} {'est. cycles':>12} {'est. us at 168 MHz':>19}"
           f" {'of 10 ms':>9} {'of 1 ms':>8}")
     total_mix, mismatch, rows = {}, False, []
+    first = {}  # the median instructions of each run's period
     for r, ((method, network), c) in enumerate(counts.items()):
-        mine = steps[r * steps_per_run * per_step:(r + 1) * steps_per_run * per_step]
-        period = mine[0::per_step]
-        parts = {p: mine[1 + i::per_step] for i, p in enumerate(PARTS)}
-        parts["rest"] = [tuple(s[k] - sum(parts[p][i][k] for p in PARTS) for k in (0, 1)) for i, s in enumerate(period)]
+        with_parts = r < 4
+        mine = steps[r * steps_per_run * per_step:(r + 1) * steps_per_run * per_step] if with_parts else \
+            steps[4 * steps_per_run * per_step:]
+        period = mine[0::per_step] if with_parts else mine
+        parts = {p: mine[1 + i::per_step] for i, p in enumerate(PARTS)} if with_parts else {}
+        if with_parts:
+            parts["rest"] = [tuple(s[k] - sum(parts[p][i][k] for p in PARTS) for k in (0, 1))
+                             for i, s in enumerate(period)]
         insns = statistics.median(s[0] for s in period)
         cyc = statistics.median(s[1] for s in period)
         for s in period:
@@ -248,11 +259,17 @@ def main():
         us = cyc / CPU_HZ * 1e6
         print(f"{method:<12} {network:<8} {insns:>12.0f} {c['period'] * NS_PER_COUNT:>10.0f} {cyc:>12.0f} {us:>19.0f}"
               f" {us / 1e4 * 100:>8.1f}% {us / 1e3 * 100:>7.1f}%")
+        first[(method, network)] = (insns, cyc)
+        if not with_parts:
+            continue
         for p, w in parts.items():
             part = statistics.median(s[0] for s in w)
             if p != "rest":  # the rest is the period less the parts: its two counts differ by no more than theirs
                 mismatch |= disagree(f"{method} network {network} {p}", part, c[p])
             rows.append((method, network, p, part, c[p] * NS_PER_COUNT, statistics.median(s[1] for s in w), insns))
+    sync, trad = first[("sync", "off")], first[("traditional", "off")]
+    print(f"sync / traditional (network off): {sync[0] / trad[0]:.2f} in instructions, {sync[1] / trad[1]:.2f} in "
+          f"estimated cycles")
     n = sum(total_mix.values())
     top = sorted(total_mix.items(), key=lambda kv: -kv[1])[:12]
     print("instruction mix (all runs): " + ", ".join(f"{k} {100 * v / n:.1f}%" for k, v in top))

@@ -1,6 +1,6 @@
 /* kinsync-stm32f405-bench: one planner period of dual_arm_13 (FK, Jacobians, network, DLS step,
- * limits) for each method and network setting, timed on the image itself, then each of its parts on
- * its own (target/bench_parts.c). Run in QEMU with -icount shift=0 (one instruction = 1 ns of
+ * limits) for each of the paper's methods and network settings, timed on the image itself, then each
+ * of its parts on its own (target/bench_parts.c); and the sync method's period. Run in QEMU with -icount shift=0 (one instruction = 1 ns of
  * virtual time, SysTick at 168 MHz of it) by tools/bench/image_bench.py, which reads the lines below
  * and the instruction trace between ks_bench_begin and ks_bench_end (bench.h). */
 #include <stdio.h>
@@ -72,8 +72,16 @@ static void report(const char *what, int32_t *v)
     say(line);
 }
 
+static const char *method_name(ks_method method)
+{
+    return method == KS_METHOD_SYNC ? "sync" : method == KS_METHOD_SUBBASE ? "subbase" : "traditional";
+}
+
+/* STEPS periods of one method; with parts, each part of each period timed again on its own (bench_parts
+ * replays the paper's methods only: the sync method reports its period alone) */
 static void run(const ks_model *m, ks_method method, bool network)
 {
+    const bool with_parts = method != KS_METHOD_SYNC;
     float theta[KS_MAX_JOINTS], cmd[KS_MAX_JOINTS];
     for (int j = 0; j < m->n_joints; j++) theta[j] = 0.5f * (m->joints[j].lower + m->joints[j].upper);
     ks_fk(m, theta, &kin);
@@ -81,6 +89,7 @@ static void run(const ks_model *m, ks_method method, bool network)
     ks_params_default(&p);
     p.method = method;
     p.network = network;
+    p.sync.group[0] = p.sync.group[1] = 1; /* the sync method: the two EEs hold one object, as in the carry */
     p.mu = 0.02f;
     p.lambda = 1e-4f;
     p.dt = 0.01f;
@@ -98,7 +107,7 @@ static void run(const ks_model *m, ks_method method, bool network)
             uint32_t t = bench_start();
             st = ks_planner_step(&pl, theta, tg, cmd);
             period[i] = bench_stop(t);
-            if (st == KS_OK && bench_parts(&before, &pl, theta, tg, cmd, part) != 0) exact = 0;
+            if (st == KS_OK && with_parts && bench_parts(&before, &pl, theta, tg, cmd, part) != 0) exact = 0;
             parts[BENCH_PARTS][i] = period[i]; /* the rest: the period less its parts */
             for (int q = 0; q < BENCH_PARTS; q++) {
                 parts[q][i] = part[q];
@@ -108,7 +117,7 @@ static void run(const ks_model *m, ks_method method, bool network)
         for (int j = 0; j < m->n_joints; j++) theta[j] = cmd[j]; /* ideal joints */
     }
     char what[80];
-    int n = snprintf(what, sizeof what, "%s network %s", method ? "subbase" : "traditional", network ? "on" : "off");
+    int n = snprintf(what, sizeof what, "%s network %s", method_name(method), network ? "on" : "off");
     if (st != KS_OK || !exact) {
         char line[160];
         snprintf(line, sizeof line, "bench %s stopped (%s)", what,
@@ -117,7 +126,7 @@ static void run(const ks_model *m, ks_method method, bool network)
         return;
     }
     report(what, period);
-    for (int q = 0; q <= BENCH_PARTS; q++) {
+    for (int q = 0; q <= BENCH_PARTS && with_parts; q++) {
         snprintf(what + n, sizeof what - (size_t)n, " part %s", PART[q]);
         report(what, parts[q]);
     }
@@ -137,6 +146,7 @@ int main(void)
     run(m, KS_METHOD_TRADITIONAL, true);
     run(m, KS_METHOD_SUBBASE, false);
     run(m, KS_METHOD_SUBBASE, true);
+    run(m, KS_METHOD_SYNC, false);
     char line[80];
     snprintf(line, sizeof line, "bench stack %lu of %lu bytes", (unsigned long)ks_stack_used(), (unsigned long)ks_stack_size());
     say(line);
