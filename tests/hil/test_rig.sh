@@ -82,7 +82,10 @@ check(f["result"] == "fail" and f["exit_status"] == 1 and f["as_expected"], "fai
 check((f["reason"] or "").startswith("deliberate failure"), f"fail_selftest reason is its own ({f['reason']})")
 check(f["results"].get("frames_sent") == 1, "fail_selftest results.json read")
 h = s["hang_selftest"]
-check(h["result"] == "fail" and h["reason"] == "scenario timed out after 3 s", f"hang_selftest timed out ({h['reason']})")
+# its 3 s, scaled by the guest's slowdown as guest.sh scales it (per mille, rounded up)
+limit = (3 * round(d["slowdown"] * 1000) + 999) // 1000
+check(h["result"] == "fail" and h["reason"] == f"scenario timed out after {limit} s",
+      f"hang_selftest timed out after its {limit} s ({h['reason']})")
 print(f"boot {d['boot_s']} s, total {d['total_s']} s")
 print(f"test_rig: {passed} passed, {len(fails)} failed")
 sys.exit(1 if fails else 0)
