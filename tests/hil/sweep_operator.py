@@ -26,7 +26,8 @@ import time
 import lcm
 
 SOURCE = "fault_sweep"
-JUMP_M = 0.1  # 0.1 m between two poses at most 33 ms apart: 3 m/s, three times the firmware's 1 m/s
+JUMP_M = 0.5  # too fast for the firmware (1 m/s) while the pose it follows is less than 0.5 s older: at 0.1 m a
+# busy guest once took over 100 ms from the source's last pose to the jump, and 0.1 m in 0.1 s is not a jump
 POSE_WAIT_S = 1.0  # the pose source publishes at 30 Hz
 COMMANDS = {"start": 1, "stop": 2, "hold": 3, "fault_reset": 4}
 

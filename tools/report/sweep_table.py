@@ -32,7 +32,7 @@ KINDS = {
                     "SIGCONT: RUN by itself"),
     "nonfinite_pose": ("OBJECT_POSES with x NaN", "gateway: lcm_not_finite", "the bad OBJECT_POSES", "gateway",
                        "none: the firmware never sees it and stays in RUN"),
-    "jumping_pose": ("OBJECT_POSES 0.1 m off", "target_invalid", "the jumped pose on the bus", "period",
+    "jumping_pose": ("OBJECT_POSES 0.5 m off", "target_invalid", "the jumped pose on the bus", "period",
                      "start"),
     "host_link_lost": ("gateway SIGSTOP", "target_stale", "the last pose on the bus", "stale",
                        "SIGCONT: RUN by itself"),
